@@ -3,5 +3,5 @@ candidates: 32
 top_k: 5
 stages:
   - {name: place, iters: 80, lr: 0.04, vertices: 800}
-  - {name: pose, iters: 120, lr: 0.02, vertices: 2000, keep: 8}
+  - {name: pose, iters: 120, lr: 0.02, vertices: 2000, keep: 8, hands: fingertips}
   - {name: refine, iters: 60, lr: 0.01, vertices: null, hands: true}

@@ -42,8 +42,9 @@ class KinematicChain:
     """Forward kinematics batched by tree depth.
 
     Joints are renumbered level by level; a joint's parent is always on the previous level, so
-    each level reads its parents' world transforms from the previous level's block with one
-    gather and composes them with one batched matmul.
+    each level reads its parents' world transforms (3x4) from the previous level's block with one
+    gather and composes them with the joints' homogeneous local transforms (4x4) in one batched
+    matmul: two small ops per level, forward, and few more backward.
     """
 
     def __init__(self, parents: np.ndarray):
@@ -53,39 +54,43 @@ class KinematicChain:
         order = np.concatenate(self.levels)
         rank = np.empty_like(order)
         rank[order] = np.arange(len(order))
-        self.order = torch.as_tensor(order)
-        self.inverse = torch.as_tensor(rank)
-        self.parents_t = torch.as_tensor(parents)
         # for each level after the root: the index of each joint's parent within the previous level
-        self.parent_in_prev = []
+        parent_in_prev = []
         for prev, lvl in zip(self.levels[:-1], self.levels[1:]):
             where = {j: i for i, j in enumerate(prev)}
-            self.parent_in_prev.append(torch.as_tensor([where[p] for p in parents[lvl]]))
+            parent_in_prev.append([where[p] for p in parents[lvl]])
+        self._host = dict(parents=parents[1:], order=order, inverse=rank, pp=parent_in_prev)
+        self._on: dict = {}
+
+    def _index(self, device) -> dict:
+        """The index tensors on `device`, made once."""
+        key = str(device)
+        if key not in self._on:
+            h = self._host
+            self._on[key] = {"parents": torch.as_tensor(h["parents"], device=device),
+                             "order": torch.as_tensor(h["order"], device=device),
+                             "inverse": torch.as_tensor(h["inverse"], device=device),
+                             "pp": [torch.as_tensor(pp, device=device) for pp in h["pp"]]}
+        return self._on[key]
 
     def __call__(self, rotmats: torch.Tensor, joints: torch.Tensor):
         """Local rotations (B, J, 3, 3), rest joints (B, J, 3) ->
         world joint positions (B, J, 3), world rotations (B, J, 3, 3), and the skinning transforms
         (B, J, 3, 4) that carry rest-pose points to posed points."""
-        dev = joints.device
-        parents = self.parents_t.to(dev)
-        rel = torch.cat([joints[:, :1], joints[:, 1:] - joints[:, parents[1:]]], 1)
-        order = self.order.to(dev)
-        R_loc, t_loc = rotmats[:, order], rel[:, order]
-        R_prev, t_prev = R_loc[:, :1], t_loc[:, :1]
-        R_parts, t_parts = [R_prev], [t_prev]
-        start = 1
-        for lvl, pp in zip(self.levels[1:], self.parent_in_prev):
-            stop = start + len(lvl)
-            pp = pp.to(dev)
-            R_par, t_par = R_prev[:, pp], t_prev[:, pp]
-            R_prev = R_par @ R_loc[:, start:stop]
-            t_prev = (R_par @ t_loc[:, start:stop, :, None]).squeeze(-1) + t_par
-            R_parts.append(R_prev)
-            t_parts.append(t_prev)
+        ix = self._index(joints.device)
+        B, J = rotmats.shape[:2]
+        rel = torch.cat([joints[:, :1], joints[:, 1:] - joints[:, ix["parents"]]], 1)
+        bottom = rotmats.new_tensor([0.0, 0.0, 0.0, 1.0]).expand(B, J, 1, 4)
+        local = torch.cat([torch.cat([rotmats, rel[..., None]], -1), bottom], -2)[:, ix["order"]]   # (B,J,4,4)
+        prev = local[:, :1, :3]                      # the root's world transform is its local one
+        parts, start = [prev], 1
+        for pp in ix["pp"]:
+            stop = start + len(pp)
+            prev = prev[:, pp] @ local[:, start:stop]
+            parts.append(prev)
             start = stop
-        inverse = self.inverse.to(dev)
-        R_world = torch.cat(R_parts, 1)[:, inverse]
-        posed_joints = torch.cat(t_parts, 1)[:, inverse]
+        world = torch.cat(parts, 1)[:, ix["inverse"]]  # (B, J, 3, 4)
+        R_world, posed_joints = world[..., :3], world[..., 3]
         # Skinning transform: x -> R_world (x - J_rest) + posed_joint
         t_skin = posed_joints - (R_world @ joints[..., None]).squeeze(-1)
         A = torch.cat([R_world, t_skin[..., None]], dim=-1)

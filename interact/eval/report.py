@@ -14,7 +14,7 @@ import numpy as np
 from interact.eval import metrics
 
 METRICS = ("non_collision", "contact", "near_contact", "requested_contact_accuracy", "penetration_max",
-           "penetration_mean", "text_score")
+           "penetration_mean", "self_penetration", "text_score")
 DIVERSITY_K = (20, 50)
 POSE_KEYS = ("body_pose", "left_hand_pose", "right_hand_pose")
 
@@ -45,6 +45,9 @@ DEFINITIONS = f"""\
   (1 when a prompt requests none), averaged over samples.
 - **Penetration depth**: the max and the mean of -SDF over the penetrating vertices of a sample
   (0 when none penetrate), averaged over samples; shown in cm.
+- **Self-penetration** (interact's own): the largest overlap between the spheres laid along the
+  body's limbs and trunk (`interact.body.self_contact`; segments one joint apart are not compared),
+  averaged over samples; shown in cm.
 - **Check pass rate**: the fraction of samples whose suite checks all pass (geometry, not the
   score; a prompt without suite checks passes when the optimiser's own verification, i.e. its
   requested relations, posecodes and the non-collision bar, holds in full). A failed sample
@@ -145,7 +148,7 @@ def write_report(out, suite, samples, records: dict, run_info: dict | None = Non
 
 CSV_COLUMNS = ["id", "scene", "text", "sample", "seed", "status", "passed", "checks_passed", "checks_total",
                "failed_checks", "non_collision", "contact", "near_contact", "requested_contact_accuracy", "penetration_max",
-               "penetration_mean", "text_score", "verified", "caption", "time_s", "optimise_s", "error"]
+               "penetration_mean", "self_penetration", "text_score", "verified", "caption", "time_s", "optimise_s", "error"]
 
 
 def _write_csv(path: Path, records: list[dict]) -> None:
@@ -181,12 +184,13 @@ def _row(name: str, a: dict) -> str:
     return (f"| {name} | {a['samples']} | {a['errors']} | {rate} | {_cell(a['non_collision'])} | "
             f"{_cell(a['contact'], 2)} | {_cell(a['near_contact'], 2)} | {_cell(a['requested_contact_accuracy'], 2)} | "
             f"{_cell(a['penetration_max'], 2, 100)} | {_cell(a['penetration_mean'], 2, 100)} | "
+            f"{_cell(a.get('self_penetration'), 2, 100)} | "
             f"{_cell(a['text_score'], 3)} | {_cell(a['time_per_sample_s'], 1)} |")
 
 
 HEADER = ("| | samples | errors | pass rate | non-collision | contact | near contact | req. contact acc. | "
-          "pen. max (cm) | pen. mean (cm) | text score | s / sample |\n"
-          "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+          "pen. max (cm) | pen. mean (cm) | self-pen. (cm) | text score | s / sample |\n"
+          "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
 
 
 def _markdown(summary: dict, prompts: list[dict], records: list[dict], grid: bool) -> str:

@@ -111,7 +111,8 @@ def evaluate_sample(sample: dict) -> dict:
         timings["checks"] = time.perf_counter() - t
         best = result.best
         record["metrics"] = {k: _num(best.get(k)) for k in ("non_collision", "contact", "penetration_max",
-                                                            "penetration_mean", "requested_contact_accuracy",
+                                                            "penetration_mean", "self_penetration",
+                                                            "requested_contact_accuracy",
                                                             "text_score")}
         import numpy as np
 

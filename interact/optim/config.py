@@ -19,7 +19,8 @@ class Stage:
     lr: float
     vertices: int | None = None      # reduced vertex count; None = the full mesh
     params: tuple = ("transl", "orient", "body_pose")  # which parameter groups move
-    hands: bool = False              # also optimise finger poses (when a hand contact is asked)
+    hands: bool | str = False        # also optimise finger poses: True when a hand contact is asked,
+                                     # "fingertips" only when fingertips must touch one by one
     keep: int | None = None          # after this stage, keep only this many best candidates
 
 
@@ -37,6 +38,7 @@ class Weights:
     text: float = 3.0
     alignment: float = 0.5
     hand_reg: float = 0.5
+    self_penetration: float = 1000.0
 
 
 @dataclass
@@ -49,7 +51,7 @@ class OptimConfig:
     alignment_copies: int = 2           # noisy copies the pose encoder's score is averaged over
     stages: list[Stage] = field(default_factory=lambda: [
         Stage("place", 40, 0.04, vertices=600),
-        Stage("pose", 60, 0.02, vertices=1500, keep=6),
+        Stage("pose", 60, 0.02, vertices=1500, keep=6, hands="fingertips"),
         Stage("refine", 30, 0.01, vertices=4000, hands=True),
     ])
     weights: Weights = field(default_factory=Weights)
@@ -71,6 +73,9 @@ class OptimConfig:
                     value = [Stage(**{**s, "params": tuple(s.get("params", Stage.params))}) for s in value]
                 except TypeError as exc:
                     raise InteractError(f"{source}: bad stage entry ({exc})") from None
+                bad = [s.name for s in value if s.hands not in (True, False, "fingertips")]
+                if bad:
+                    raise InteractError(f"{source}: stage {bad[0]!r}: hands must be true, false or fingertips")
             elif key == "weights":
                 bad = sorted(set(value) - {f.name for f in fields(Weights)})
                 if bad:

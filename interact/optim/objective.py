@@ -8,6 +8,7 @@
 - floating: the body's closest vertex to the scene must touch it;
 - balance: for standing-like postures the centre of mass lies over the feet;
 - limits / pose_reg / hand_reg: anatomical joint limits and regularisers;
+- self_penetration: overlap of the spheres along the limbs and trunk (a hand through a thigh);
 - text: the pose-text score of the prompt's pose phrases (posecodes matched by meaning), and
   alignment: the wordless pose encoder's cosine to the phrases (smoothed over noisy copies; a
   small secondary weight, since alone it can be gamed).
@@ -19,19 +20,30 @@ import numpy as np
 import torch
 
 from interact.body.prior import joint_limits, limit_penalty
-from interact.body.rotations import matrix_to_axis_angle, rot6d_to_matrix
-from interact.optim.problem import base_name
+from interact.body.rotations import rot6d_to_matrix
+from interact.optim.problem import HAND_PARTS, base_name
 
 STANDING = ("standing", "walking", "leaning")
 # Share of a body part's vertices that must touch: large for the parts that bear weight (a
 # foot flat on the floor, buttocks on a seat, a back on a mattress), small for reaching parts.
 CONTACT_SHARE = {"sole": 0.4, "buttocks": 0.3, "back": 0.3, "upper_back": 0.3, "lower_back": 0.3,
                  "fingertips": 0.6}
+BENEATH = 0.01   # metres: a contact on a part's face has the part this far beneath it
 UPRIGHT = ("standing", "walking", "sitting", "kneeling", "riding")
 
 
 def softmin(x: torch.Tensor, tau: float, dim: int = -1) -> torch.Tensor:
     return -tau * torch.logsumexp(-x / tau, dim=dim)
+
+
+def contact_distance(t, pts: torch.Tensor) -> torch.Tensor:
+    """(B, n) how far points are from touching target `t`'s object part: |SDF|, and for a part
+    with a contact normal, also how far the part is from lying just beneath each point (so a
+    fingertip on the keys' front edge is not touching them: on the face, not its edge)."""
+    d = t.grid(pts).abs()
+    if t.normal is not None and not t.is_support:
+        d = d + torch.relu(t.grid(pts - BENEATH * t.normal) + 0.5 * BENEATH)
+    return d
 
 
 class Objective:
@@ -50,29 +62,52 @@ class Objective:
         self.targets = []
         for t in problem.targets:
             local = position[t.vertex_ids]
-            local = local[local >= 0]
-            self.targets.append((t, torch.as_tensor(local, device=dev)))
+            keep = local >= 0
+            self.targets.append((t, torch.as_tensor(local[keep], device=dev), self._group_index(t, keep, dev)))
+        # the penetration margin keeps a few millimetres of air, except for the parts meant to
+        # touch: those may rest on the surface itself (a hand's fingers on keys, not above them)
+        touching = [t.vertex_ids for t in problem.targets]
+        touching += [problem.body.parts[t.body_part.split("_", 1)[0] + "_hand"] for t in problem.targets
+                     if base_name(t.body_part) in HAND_PARTS and t.body_part.startswith(("left_", "right_"))]
+        margin = np.full(n_all, config.penetration_margin, dtype=np.float32)
+        margin[np.concatenate(touching) if touching else []] = 0.0
+        self.margin = torch.as_tensor(margin if vertex_ids is None else margin[vertex_ids], device=dev)
         soles = position[problem.sole_ids]
         self.soles = torch.as_tensor(soles[soles >= 0], device=dev)
         self.limits = joint_limits().to(dev)
+
+    @staticmethod
+    def _group_index(t, keep: np.ndarray, dev):
+        """(G, m) positions of each group's vertices among the target's kept ones, padded by
+        repeating a group's last, or None when the target has no groups."""
+        if t.groups is None:
+            return None
+        at = np.full(int(t.vertex_ids.max()) + 1, -1)
+        at[t.vertex_ids[keep]] = np.arange(int(keep.sum()))
+        groups = [g for g in (at[ids][at[ids] >= 0] for ids in t.groups) if len(g)]
+        if len(groups) < 2:
+            return None
+        m = max(len(g) for g in groups)
+        return torch.as_tensor(np.stack([np.pad(g, (0, m - len(g)), mode="edge") for g in groups]), device=dev)
 
     def terms(self, verts: torch.Tensor, joints: torch.Tensor, params: dict, seed_pose: torch.Tensor,
               relaxed_hands: torch.Tensor | None) -> dict[str, torch.Tensor]:
         B = verts.shape[0]
         zero = verts.new_zeros(B)
         d_scene = self.p.scene_grid(verts)                                   # (B, n)
-        margin = self.cfg.penetration_margin
-        terms = {"penetration": torch.relu(margin - d_scene).sum(1) / verts.shape[1] * 100.0}
+        terms = {"penetration": torch.relu(self.margin - d_scene).sum(1) / verts.shape[1] * 100.0}
         contact, on_surface = zero, zero
-        for t, local in self.targets:
+        for t, local, groups in self.targets:
             if len(local) == 0:
                 continue
             pts = verts[:, local]
-            d = t.grid(pts).abs()
-            k = max(2, int(len(local) * CONTACT_SHARE.get(base_name(t.body_part), 0.1)))
-            close = d.topk(k, dim=1, largest=False).values
-            contact = contact + close.mean(1)
-            if t.normal is not None:
+            d = contact_distance(t, pts)
+            if groups is not None:  # every group touches: the mean of each one's closest approach
+                contact = contact + softmin(d[:, groups], tau=0.003).mean(1)
+            else:
+                k = max(2, int(len(local) * CONTACT_SHARE.get(base_name(t.body_part), 0.1)))
+                contact = contact + d.topk(k, dim=1, largest=False).values.mean(1)
+            if t.normal is not None and t.relation.kind == "on":   # a support: nothing of it sinks below
                 low = softmin(pts @ t.normal, tau=0.005)
                 on_surface = on_surface + torch.relu(t.top - low) ** 2
         terms["contact"] = contact
@@ -88,7 +123,7 @@ class Objective:
         else:
             terms["balance"] = zero
         back_lean = any(t.relation.kind == "against" and base_name(t.body_part) in ("back", "upper_back", "lower_back")
-                        for t, _ in self.targets)
+                        for t, _, _ in self.targets)
         if self.p.posture in UPRIGHT or back_lean:  # torso near vertical unless the text says otherwise
             spine = joints[:, 12] - joints[:, 0]
             cos = spine[:, 2] / spine.norm(dim=-1).clamp_min(1e-6)
@@ -97,6 +132,7 @@ class Objective:
         else:
             terms["upright"] = zero
         body_pose = params["body_pose"]
+        terms["self_penetration"] = self.p.self_contact(joints)
         terms["limits"] = limit_penalty(body_pose, self.limits)
         terms["pose_reg"] = ((body_pose - seed_pose) ** 2).sum(1)
         if relaxed_hands is not None and "hands" in params:
@@ -105,8 +141,8 @@ class Objective:
             terms["hand_reg"] = zero
         terms["text"] = self.p.text.loss(joints) if self.p.text is not None else zero
         if self.p.align is not None:
-            orient = matrix_to_axis_angle(rot6d_to_matrix(params["orient6d"]))
-            terms["alignment"] = 1.0 - self.p.align.score(body_pose, self.p.align_text, global_orient=orient,
+            terms["alignment"] = 1.0 - self.p.align.score(body_pose, self.p.align_text,
+                                                          global_orient=rot6d_to_matrix(params["orient6d"]),
                                                           copies=self.cfg.alignment_copies)
         else:
             terms["alignment"] = zero

@@ -8,6 +8,7 @@ import numpy as np
 import torch
 
 from interact.body.parts_vocab import PLURAL
+from interact.body.self_contact import SelfContact
 from interact.errors import InteractError
 
 SUPPORT_POSTURE = {"buttocks": "sitting", "back": "lying", "upper_back": "lying", "belly": "lying", "chest": "lying",
@@ -15,6 +16,9 @@ SUPPORT_POSTURE = {"buttocks": "sitting", "back": "lying", "upper_back": "lying"
 SUPPORT_ORDER = ["buttocks", "back", "upper_back", "belly", "chest", "knee", "shin", "sole", "foot", "heel"]
 PRONE_PARTS = ("belly", "chest", "face")
 HAND_PARTS = ("hand", "fingers", "fingertips", "palm", "thumb")
+# relations made from the side a part's normal points to (sit ON the seat, fingers touch the keys
+# from above: not against the seat's side or the keys' front edge)
+SIDED_KINDS = ("on", "touching")
 
 
 def sided(body_part: str) -> list[str]:
@@ -38,10 +42,11 @@ class ContactTarget:
     object_part: str          # "piano.keys"
     vertex_ids: np.ndarray    # full-mesh vertex ids of the body part
     grid: object              # SDFGrid of the object part alone
-    normal: torch.Tensor | None   # preferred contact normal (world, unit), for "on" contacts
+    normal: torch.Tensor | None   # preferred contact normal (world, unit), for SIDED_KINDS contacts
     top: float | None         # the part's extent along the normal (its support plane)
     centroid: np.ndarray      # (3,) centre of the part's surface
     bounds: np.ndarray        # (2,3) part bounds
+    groups: list | None = None  # vertex ids of each piece that must touch on its own (each fingertip)
 
     @property
     def is_support(self) -> bool:
@@ -73,8 +78,9 @@ class Problem:
                 self.targets.append(ContactTarget(
                     body_part=bp, relation=rel, object_part=rel.object_part, vertex_ids=parts[bp],
                     grid=scene.part_grid(rel.object_part, device),
-                    normal=normal if rel.kind == "on" else None, top=top if rel.kind == "on" else None,
-                    centroid=np.asarray(mesh.centroid), bounds=np.asarray(mesh.bounds)))
+                    normal=normal if rel.kind in SIDED_KINDS else None, top=top if rel.kind in SIDED_KINDS else None,
+                    centroid=np.asarray(mesh.centroid), bounds=np.asarray(mesh.bounds),
+                    groups=self._groups(body, bp, parts[bp])))
         self.posture = intent.posture or self._posture_from_support()
         phrases = list(intent.pose_phrases)
         self.text = None
@@ -89,9 +95,23 @@ class Problem:
 
             self.align = AlignmentModel.load()
             self.align_text = torch.as_tensor(encode([", ".join(phrases)])[0])
+        self.self_contact = SelfContact(body, self.device)
         self.hand_contact = any(base_name(t.body_part) in HAND_PARTS for t in self.targets)
+        self.fingertip_contact = any(t.groups is not None for t in self.targets)
         sole_ids = [parts["left_sole"], parts["right_sole"]]
         self.sole_ids = np.concatenate(sole_ids)
+
+    @staticmethod
+    def _groups(body, body_part: str, ids: np.ndarray) -> list | None:
+        """Fingertips touch one by one ("fingers on the keys" is every finger, not the one that
+        happens to be nearest): the part's vertices grouped by the joint that drives them most.
+        The thumb may rest elsewhere (it sits apart, below the others: on a keyboard, a space bar,
+        a mouse's side). None for other parts, and for a model without finger joints."""
+        if base_name(body_part) != "fingertips":
+            return None
+        dominant = body.weights[torch.as_tensor(ids)].argmax(1).cpu().numpy()
+        groups = [ids[dominant == j] for j in np.unique(dominant) if "thumb" not in body.joint_names[j]]
+        return groups if len(groups) > 1 else None
 
     @staticmethod
     def _implied_relations(intent, scene) -> list:

@@ -51,7 +51,7 @@ class Result:
             "body": {"name": self.body.name, "kind": self.body.kind, "vertices": self.body.num_vertices},
             "caption": self.caption,
             "metrics": {k: best[k] for k in ("non_collision", "contact", "penetration_max", "penetration_mean",
-                                             "requested_contact_accuracy")}
+                                             "self_penetration", "requested_contact_accuracy")}
             | {"text_score": best.get("text_score")},
             "checks": {"passed": best["checks_passed"], "total": best["checks_total"],
                        "relations": best["relations"], "posecodes": best["posecodes"]},
@@ -77,7 +77,8 @@ class Result:
             mark = "ok " if p["holds"] else "MISS"
             lines.append(f"  [{mark}] {p['text']}  (from '{p['phrase']}')")
         lines.append(f"checks     {b['checks_passed']}/{b['checks_total']}   non-collision {b['non_collision']:.3f}   "
-                     f"max penetration {100 * b['penetration_max']:.1f} cm   contact acc "
+                     f"max penetration {100 * b['penetration_max']:.1f} cm   self {100 * b['self_penetration']:.1f} cm   "
+                     f"contact acc "
                      f"{b['requested_contact_accuracy']:.2f}")
         for w in self.warnings:
             lines.append(f"warning    {w}")

@@ -65,7 +65,8 @@ def _solve(intent, scene, body, config, device, progress, timings):
         shaped = body.shaped(vertex_ids=ids)
         objective = Objective(problem, config, ids)
         moving = [k for g in stage.params for k in GROUPS[g]]
-        if stage.hands and problem.hand_contact and "hands" in params:
+        fingers = stage.hands is True or (stage.hands == "fingertips" and problem.fingertip_contact)
+        if fingers and problem.hand_contact and "hands" in params:
             moving.append("hands")
         leaves = {k: v.detach().clone().requires_grad_(k in moving) for k, v in params.items()}
         opt = torch.optim.Adam([{"params": [leaves[k]], "lr": stage.lr * LR_SCALE[k]} for k in moving])

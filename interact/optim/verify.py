@@ -16,11 +16,13 @@ def verify_candidates(problem, verts: torch.Tensor, joints: torch.Tensor, terms:
     requested posecode and whether it holds, and the objective terms."""
     with torch.no_grad():
         d_scene = problem.scene_grid(verts).cpu().numpy()
+        self_overlap = problem.self_contact.overlap(joints).flatten(1).amax(1).cpu().numpy()   # (B,) metres
         rel_dist = {}
         for t in problem.targets:
-            d = t.grid(verts[:, torch.as_tensor(t.vertex_ids)]).cpu().numpy()
             key = (t.relation.body_part, t.relation.object_part, t.relation.kind)
-            per_side = np.maximum(d.min(1), 0.0)          # closest approach of this side (0 inside)
+            # closest approach of this side (0 inside); of its farthest piece when every piece must touch
+            per_side = np.max([np.maximum(t.grid(verts[:, torch.as_tensor(ids)]).cpu().numpy().min(1), 0.0)
+                               for ids in (t.groups or [t.vertex_ids])], axis=0)
             rel_dist[key] = np.maximum(rel_dist.get(key, per_side), per_side)  # every side must touch
     rows = []
     for b in range(verts.shape[0]):
@@ -37,6 +39,7 @@ def verify_candidates(problem, verts: torch.Tensor, joints: torch.Tensor, terms:
             "contact": metrics.contact(d_scene[b]),
             "penetration_max": pen["max"],
             "penetration_mean": pen["mean"],
+            "self_penetration": round(float(self_overlap[b]), 4),
             "requested_contact_accuracy": metrics.requested_contact_accuracy([r["distance"] for r in relations]),
             "relations": relations,
             "posecodes": posecodes,

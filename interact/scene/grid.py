@@ -2,8 +2,11 @@
 
 Terms: voxel grids in their object's frame (trilinear, `grid_sample` with `align_corners=True`,
 so the samples sit on the grid box's corners as in PROX), exact boxes (walls) and planes (the
-floor). Outside a grid's box a grid term is the border value plus the distance to the box, so it
-keeps growing away from the object and never hides a penetration behind a clamp.
+floor). Only the points inside a grid's box are looked up: outside it a grid term is the
+distance to the object's bounding box (read off the grid's faces: the least value on each face
+is how far that face lies from the object). That is a lower bound of the true distance, exact
+for a box-shaped object, keeps growing away from the object and never hides a penetration
+behind a clamp; and a body mostly lies outside most objects' boxes, so most lookups are skipped.
 Gradients flow to the query points; the grids themselves are constants.
 """
 
@@ -15,8 +18,20 @@ import torch.nn.functional as F
 
 from interact.scene.sdf import VoxelGrid
 
-def _safe_norm(v: torch.Tensor) -> torch.Tensor:
-    return torch.linalg.vector_norm(v, dim=-1)   # its backward is 0 at 0
+# PyTorch's CPU reductions over a last dimension of 3 are several times slower than the same
+# arithmetic on the three columns, and these run over every body vertex each iteration.
+def _norm3(v: torch.Tensor) -> torch.Tensor:
+    s = v * v
+    return (s[:, 0] + s[:, 1] + s[:, 2]).sqrt_()
+
+
+def _max3(v: torch.Tensor) -> torch.Tensor:
+    return torch.maximum(torch.maximum(v[:, 0], v[:, 1]), v[:, 2])
+
+
+def _apply(p: torch.Tensor, A: torch.Tensor) -> torch.Tensor:
+    """(N,3) @ (3,3), through the batched kernel (faster than a plain mm with an inner size of 3)."""
+    return (p[None] @ A)[0]
 
 
 class SDFGrid:
@@ -42,10 +57,12 @@ class SDFGrid:
     def __call__(self, points: torch.Tensor) -> torch.Tensor:
         shape = points.shape[:-1]
         p = points.reshape(-1, 3).to(self.dtype)
-        vals = [_GridTerm.apply(p, g["vol"], g["A"], g["b"], g["half"]) for g in self._grids]
+        vals = [_GridTerm.apply(p, g["vol"], g["A"], g["b"], g["half"], g["lo"], g["hi"]) for g in self._grids]
         vals += [_BoxTerm.apply(p, c, h, R) for c, h, R in self._boxes]
-        vals += [p @ n - o for n, o in self._planes]
-        out = vals[0] if len(vals) == 1 else torch.stack(vals).amin(0)
+        vals += [_apply(p, n[:, None])[:, 0] - o for n, o in self._planes]
+        out = vals[0]
+        for v in vals[1:]:
+            out = torch.minimum(out, v)
         return out.reshape(shape)
 
     def _grid_entry(self, g: VoxelGrid, R, t) -> dict:
@@ -57,9 +74,15 @@ class SDFGrid:
         b = (-(t @ R) - lo) * scale - 1.0
         # stored [z, y, x] so that grid_sample's (x, y, z) coordinates index it directly
         vol = torch.as_tensor(np.ascontiguousarray(np.transpose(g.values, (2, 1, 0))), dtype=self.dtype)
+        # the object's bounds in normalised coordinates: each face moved in by its least value
+        v = np.asarray(g.values)
+        faces_lo = np.array([v[0].min(), v[:, 0].min(), v[:, :, 0].min()])
+        faces_hi = np.array([v[-1].min(), v[:, -1].min(), v[:, :, -1].min()])
+        lo_in = np.minimum(-1.0 + np.clip(faces_lo, 0.0, None) * scale, 0.0)
+        hi_in = np.maximum(1.0 - np.clip(faces_hi, 0.0, None) * scale, lo_in)
         as_t = lambda a: torch.as_tensor(a, dtype=self.dtype, device=self.device)  # noqa: E731
         return dict(vol=vol[None, None].to(self.device), A=as_t(A), b=as_t(b), half=as_t(1.0 / scale),
-                    spacing=np.asarray(g.spacing, float))
+                    lo=as_t(lo_in), hi=as_t(hi_in), spacing=np.asarray(g.spacing, float))
 
     def numpy(self, points: np.ndarray, chunk: int = 1_000_000) -> np.ndarray:
         """Evaluate on a numpy array (N,3) or (...,3) without gradients; returns float32 numpy."""
@@ -101,29 +124,32 @@ class SDFGrid:
 
 
 class _GridTerm(torch.autograd.Function):
-    """Trilinear grid lookup plus distance to the grid box, with a hand-written backward (the
-    same gradient autograd would give, in fewer passes over the points)."""
+    """Trilinear lookup for the points inside the grid box, distance to the object's bounds for
+    the rest, with a hand-written backward (the gradient autograd would give, in fewer passes)."""
 
     @staticmethod
-    def forward(ctx, p, vol, A, b, half):
-        u = torch.addmm(b, p, A)                      # normalised grid coordinates, [-1, 1] on the box
-        uc = u.clamp(-1.0, 1.0)
-        d = (u - uc).mul_(half)                        # metric offset from the box (0 inside)
-        outside = torch.linalg.vector_norm(d, dim=-1)
-        grid = uc.view(1, -1, 1, 1, 3)
-        v = F.grid_sample(vol, grid, mode="bilinear", padding_mode="border", align_corners=True).view(-1)
-        ctx.save_for_backward(vol, grid, u, uc, d, outside, A, half)
-        return v + outside
+    def forward(ctx, p, vol, A, b, half, lo, hi):
+        u = _apply(p, A).add_(b)                      # normalised grid coordinates, [-1, 1] on the box
+        inside = (_max3(u.abs()) <= 1.0).nonzero().squeeze(1)
+        d = (u - torch.maximum(torch.minimum(u, hi), lo)).mul_(half)   # metric offset from the bounds
+        out = _norm3(d)
+        grid = u[inside].view(1, -1, 1, 1, 3)
+        if len(inside):
+            v = F.grid_sample(vol, grid, mode="bilinear", padding_mode="border", align_corners=True).view(-1)
+            out = out.index_copy(0, inside, v)
+        ctx.save_for_backward(vol, grid, inside, d, out, A, half)
+        return out
 
     @staticmethod
     def backward(ctx, go):
-        vol, grid, u, uc, d, outside, A, half = ctx.saved_tensors
-        _, gu = torch.ops.aten.grid_sampler_3d_backward(go.reshape(1, 1, -1, 1, 1), vol, grid, 0, 1, True,
-                                                        [False, True])
-        gu = gu.view(-1, 3).masked_fill_(u != uc, 0.0)   # clamped coordinates do not move the lookup
-        # outside the box: d|offset|/du = offset * half / |offset| (offset d is 0 inside, so no mask)
-        gu.addcmul_(d, (go / outside.clamp_min(1e-12)).unsqueeze(-1) * half)
-        return gu @ A.t(), None, None, None, None
+        vol, grid, inside, d, out, A, half = ctx.saved_tensors
+        # outside the box: d|offset|/du = offset * half / |offset|
+        gu = d * ((go / out.clamp_min(1e-12)).unsqueeze(-1) * half)
+        if len(inside):
+            _, g_in = torch.ops.aten.grid_sampler_3d_backward(go[inside].reshape(1, 1, -1, 1, 1), vol, grid, 0, 1,
+                                                              True, [False, True])
+            gu = gu.index_copy(0, inside, g_in.view(-1, 3))
+        return _apply(gu, A.t()), None, None, None, None, None, None
 
 
 class _BoxTerm(torch.autograd.Function):
@@ -131,22 +157,22 @@ class _BoxTerm(torch.autograd.Function):
 
     @staticmethod
     def forward(ctx, p, c, h, R):
-        q = (p - c) @ R
+        q = _apply(p - c, R)
         e = q.abs() - h
         ec = e.clamp_min(0.0)
-        outside = torch.linalg.vector_norm(ec, dim=-1)
-        inner, arg = e.max(-1)
-        ctx.save_for_backward(q, ec, outside, arg, R)
+        outside = _norm3(ec)
+        inner = _max3(e)
+        ctx.save_for_backward(q, e, ec, outside, inner, R)
         return outside + inner.clamp_max(0.0)
 
     @staticmethod
     def backward(ctx, go):
-        q, ec, outside, arg, R = ctx.saved_tensors
-        out = outside > 0
+        q, e, ec, outside, inner, R = ctx.saved_tensors
+        out = (outside > 0)[:, None]
         g_out = ec / outside.clamp_min(1e-12)[:, None]
-        g_in = F.one_hot(arg, 3).to(q.dtype)
-        gq = torch.where(out[:, None], g_out, g_in) * torch.sign(q) * go[:, None]
-        return gq @ R.t(), None, None, None
+        g_in = (e == inner[:, None]).to(q.dtype)         # the face nearest inside (ties: measure zero)
+        gq = torch.where(out, g_out, g_in).mul_(torch.sign(q)).mul_(go[:, None])
+        return _apply(gq, R.t()), None, None, None
 
 
 def voxel_grid_term(grid: VoxelGrid):

@@ -142,8 +142,12 @@ class AlignmentModel:
 
     # ---- use ------------------------------------------------------------------------------------
     def _root(self, global_orient, B, dtype):
+        """The root rotation matrices (B,3,3): `global_orient` is axis-angle (B,3), already a
+        matrix (B,3,3), or None (upright)."""
         if global_orient is None:
             global_orient = torch.tensor(TO_WORLD, dtype=dtype).expand(B, 3)
+        if global_orient.shape[-2:] == (3, 3):
+            return global_orient
         return axis_angle_to_matrix(global_orient)
 
     def joints(self, body_pose: torch.Tensor, global_orient: torch.Tensor | None = None) -> torch.Tensor:
@@ -173,6 +177,7 @@ class AlignmentModel:
             return (self.embed(body_pose, global_orient) * t).sum(-1)
         noise = torch.randn((copies, B, body_pose.shape[1]), generator=generator, dtype=body_pose.dtype) * sigma
         bp = (body_pose[None] + noise).reshape(copies * B, -1)
-        go = None if global_orient is None else global_orient[None].expand(copies, B, 3).reshape(copies * B, 3)
+        go = None if global_orient is None else \
+            global_orient[None].expand(copies, *global_orient.shape).reshape(copies * B, *global_orient.shape[1:])
         e = self.embed(bp, go).reshape(copies, B, -1)
         return (e * t[None]).sum(-1).mean(0)

@@ -158,11 +158,16 @@ def _reg(id, kind, side, group, text, limbs=()):
 
 def clauses(F_: Features, id: str) -> list[torch.Tensor]:
     """The clause logits of a posecode (memoised per Features)."""
-    return F_.memo(("c", id), lambda: POSECODES[id].fn(F_)[1])
+    return F_.memo(id, lambda: POSECODES[id].fn(F_))[1]
 
 
 def _value(F_: Features, id: str) -> torch.Tensor:
-    return F_.memo(("v", id), lambda: POSECODES[id].fn(F_)[0])
+    return F_.memo(id, lambda: POSECODES[id].fn(F_))[0]
+
+
+def _softplus_sum(cl: list[torch.Tensor]) -> torch.Tensor:
+    """sum of softplus(-logit) over clauses, as one op on the stacked logits."""
+    return F.softplus(-cl[0]) if len(cl) == 1 else F.softplus(-torch.stack(cl)).sum(0)
 
 
 def _all(F_: Features, *ids: str) -> list[torch.Tensor]:
@@ -716,7 +721,7 @@ def evaluate(joints: torch.Tensor | Features, ids=None) -> dict[str, PosecodeVal
 
             raise InteractError(f"unknown posecode {i!r}: see interact.text.posecodes.IDS")
         cl = clauses(F_, i)
-        out[i] = PosecodeValue(_value(F_, i), _truth_of(cl), sum(F.softplus(-c) for c in cl))
+        out[i] = PosecodeValue(_value(F_, i), _truth_of(cl), _softplus_sum(cl))
     return out
 
 
@@ -731,9 +736,9 @@ def loss(joints: torch.Tensor | Features, id: str, negate: bool = False) -> torc
     F_ = joints if isinstance(joints, Features) else Features(joints)
     cl = clauses(F_, id)
     if not negate:
-        return sum(F.softplus(-c) for c in cl)
+        return _softplus_sum(cl)
     # not(all clauses) = -log(1 - prod sigmoid)
-    log_t = sum(F.logsigmoid(c) for c in cl)
+    log_t = -_softplus_sum(cl)                    # log sigmoid(c) = -softplus(-c)
     return -torch.log1p(-log_t.exp().clamp(max=1 - 1e-6))
 
 

@@ -197,37 +197,39 @@ class TextScore:
         return cls(_resolve(selected), unmatched)
 
     # ---- scoring ------------------------------------------------------------------------------
-    def _term(self, F_, sel: SelectedPosecode):
+    @staticmethod
+    def _loss(F_, sel: SelectedPosecode):
         losses = [pc.loss(F_, i, sel.negated) for i in sel.ids]
+        if sel.mode == "any":  # either side: the better side (ties go to the right side, deterministically)
+            return torch.minimum(losses[0], losses[1] - 1e-3)
+        return losses[0] if len(losses) == 1 else sum(losses)
+
+    def _term(self, F_, sel: SelectedPosecode):
         ev = pc.evaluate(F_, sel.ids)
         truths = [ev[i].truth for i in sel.ids]
         if sel.negated:
             truths = [1 - t for t in truths]
         if sel.mode == "any":
-            # either side: the better side (ties go to the right side, deterministically)
-            loss = torch.minimum(losses[0], losses[1] - 1e-3)
             truth = torch.maximum(truths[0], truths[1])
         else:
-            loss = sum(losses)
             truth = truths[0]
             for t in truths[1:]:
                 truth = truth * t
-        return loss, truth, ev
+        return truth, ev
 
     def loss(self, joints: torch.Tensor) -> torch.Tensor:
         """(B,) sum of the selected posecodes' losses (0 when all clearly hold)."""
         F_ = pc.Features(joints)
-        out = torch.zeros(F_.B, dtype=F_.j.dtype, device=F_.j.device)
-        for sel in self.posecodes:
-            out = out + self._term(F_, sel)[0]
-        return out
+        if not self.posecodes:
+            return torch.zeros(F_.B, dtype=F_.j.dtype, device=F_.j.device)
+        return torch.stack([self._loss(F_, s) for s in self.posecodes]).sum(0)
 
     def score(self, joints: torch.Tensor) -> torch.Tensor:
         """(B,) mean soft truth of the selected posecodes, in [0, 1] (1 when nothing was asked)."""
         F_ = pc.Features(joints)
         if not self.posecodes:
             return torch.ones(F_.B, dtype=F_.j.dtype, device=F_.j.device)
-        return torch.stack([self._term(F_, s)[1] for s in self.posecodes], 0).mean(0)
+        return torch.stack([self._term(F_, s)[0] for s in self.posecodes], 0).mean(0)
 
     def check(self, joints: torch.Tensor, index: int = 0) -> list[dict]:
         """Per selected posecode, whether it holds for pose `index` (the report's verification)."""
@@ -235,7 +237,7 @@ class TextScore:
         rows = []
         with torch.no_grad():
             for sel in self.posecodes:
-                _, truth, ev = self._term(F_, sel)
+                truth, ev = self._term(F_, sel)
                 t = float(truth[index])
                 rows.append(dict(
                     id=sel.id, phrase=sel.phrase, matched=sel.matched, similarity=round(sel.similarity, 3),

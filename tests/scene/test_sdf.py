@@ -57,7 +57,9 @@ def test_scene_sdf_is_min_over_objects_and_floor(shapes, bench):
     p = np.concatenate([RNG.uniform(-0.8, 1.0, (10000, 3)), BOX_C + RNG.uniform(-0.3, 0.3, (5000, 3)),
                         SPHERE_C + RNG.uniform(-0.3, 0.3, (5000, 3))])
     true, got = np.minimum(box_sdf(p), sphere_sdf(p)), shapes.sdf(p)
-    assert np.all(got >= true - 0.01)                 # never reports a penetration that is not there
+    # never reports a penetration that is not there: exact within a grid's box, and outside it a
+    # lower bound that is at least the grid's margin (0.1 m)
+    assert np.all(got >= np.minimum(true, 0.1) - 0.01)
     near = np.abs(true) < 0.05                        # near a surface: inside that object's grid
     assert near.sum() > 500 and np.abs(got - true)[near].max() < 0.01
     q = np.array([[3.0, 3.0, 0.4], [3.0, 3.0, -0.2]])       # far from the bench: the floor plane
@@ -117,7 +119,12 @@ def test_outside_grid_is_a_growing_bound_not_a_clamp(shapes):
     diag = np.array([g.upper + 0.7, g.origin - 0.7])
     exact = box_sdf(diag)
     got = grid.numpy(diag)
-    assert np.all(got >= exact - 1e-4) and np.all(got > 0.7)   # never below the true distance here
+    assert np.allclose(got, exact, atol=1e-3)          # a box's bounds are the box: exact
+    # a sphere: outside its grid box the distance to its bounds, a lower bound of the true distance
+    sg = _object_grid(shapes, "sphere")
+    q = np.array([sg.upper + 0.3, sg.origin - [0.5, 0.0, 0.2], [sg.upper[0] + 0.4, *SPHERE_C[1:]]])
+    got, true = shapes.part_grid("sphere.mesh").numpy(q), sphere_sdf(q)
+    assert np.all(got <= true + 1e-3) and np.all(got >= 0.3) and got[2] == pytest.approx(true[2], abs=2e-3)
 
 
 def test_batched_query_shapes_and_speed(bench):
