@@ -1,4 +1,4 @@
-"""The batch runner on a tiny suite (config fast, 3 candidates, 24 iterations: a few seconds a
+"""The batch runner on a tiny suite (config fast, 3 candidates, 60 iterations: a few seconds a
 sample): a run interrupted after its first sample resumes without redoing it; a failing prompt is
 recorded and the run goes on; Ray with 2 local workers gives the same per-sample results."""
 
@@ -23,7 +23,7 @@ REPO = Path(__file__).resolve().parents[2]
 TINY = """\
 name: tiny
 description: two prompts and one nothing can satisfy
-defaults: {config: {preset: fast, candidates: 3, iters: 24}, seed: 3, samples: 1}
+defaults: {config: {preset: fast, candidates: 3, iters: 60}, seed: 3, samples: 1}
 prompts:
   - scene: bench
     text: sitting on the bench
@@ -64,7 +64,7 @@ def local_run(tiny, tmp_path_factory):
     try:
         deadline = time.time() + 120
         while not _finished(out) and proc.poll() is None and time.time() < deadline:
-            time.sleep(0.2)
+            time.sleep(0.05)
         assert _finished(out), "the first run wrote no sample"
         first = _finished(out)[0]
         first_mtime = first.stat().st_mtime_ns
