@@ -1,11 +1,11 @@
-"""Self-penetration: the body as chains of spheres along its limbs and trunk.
+"""Self-penetration: the body as capsules along its limbs and trunk.
 
-Every segment (thigh, shin, upper arm, forearm, hand, trunk pieces, head) carries a row of
-spheres between its two joints, their radius measured on the model's own rest mesh (the typical distance
-of the segment's skin to its axis), so it works for any loaded model file. Spheres of segments
-that meet at a joint, or one joint apart (thigh and trunk at the hip), are never compared; for
-the rest, overlap is penetration (a hand through a thigh, an arm through the chest). Cost: one
-(S x S) distance matrix per body, about a hundred spheres.
+Every segment (thigh, shin, upper arm, forearm, hand, trunk pieces, head) is a capsule between
+its two joints, its radius measured on the model's own rest mesh (the typical distance of the
+segment's skin to its axis), so it works for any loaded model file. Segments that meet at a
+joint, or one joint apart (thigh and trunk at the hip), are never compared; for the rest, two
+capsules overlapping is penetration (a hand through a thigh, an arm through the chest). Cost: the
+closest distance of about 50 pairs of segments per body, in closed form.
 """
 
 from __future__ import annotations
@@ -42,7 +42,7 @@ def _hops(parents: np.ndarray) -> np.ndarray:
 
 
 class SelfContact:
-    """`SelfContact(model)(joints)` -> (B,) sum of squared sphere overlaps (metres^2)."""
+    """`SelfContact(model)(joints)` -> (B,) sum of squared capsule overlaps (metres^2)."""
 
     def __init__(self, model, device="cpu"):
         names = list(model.joint_names)
@@ -60,24 +60,18 @@ class SelfContact:
             verts = rest.v_rest[0].cpu().numpy()
             J = rest.J_rest[0].cpu().numpy()
         dominant = model.weights.argmax(1).cpu().numpy()
-        radii = [self._radius(verts[dominant == a], J[a], J[b]) for a, b in segs]
-        # spheres no farther apart than their radius: their union follows the capsule within 13%
-        counts = [int(np.ceil(np.linalg.norm(J[b] - J[a]) / r)) + 1 for (a, b), r in zip(segs, radii)]
-        seg_of = np.repeat(np.arange(len(segs)), counts)
-        t = np.concatenate([np.linspace(0.0, 1.0, n) for n in counts])
+        radii = np.array([self._radius(verts[dominant == a], J[a], J[b]) for a, b in segs])
         hops = _hops(np.asarray(model.parents))
         near = np.array([[min(hops[x, y] for x in segs[i] for y in segs[j]) for j in range(len(segs))]
                          for i in range(len(segs))])
-        pair = np.triu(near[seg_of][:, seg_of] >= MIN_HOPS, 1)
-        r = np.asarray(radii)[seg_of]
+        i, j = np.nonzero(np.triu(near >= MIN_HOPS, 1))
+        ends = np.asarray(segs)
         self.segments = segs
-        self.radii = np.asarray(radii)
-        self.A = torch.as_tensor(np.array([segs[k][0] for k in seg_of]), device=device)
-        self.B = torch.as_tensor(np.array([segs[k][1] for k in seg_of]), device=device)
-        self.t = torch.as_tensor(t, dtype=torch.float32, device=device)[None, :, None]
-        # overlap counts where two compared spheres are nearer than their radii's sum; 0 elsewhere
-        self.reach = torch.as_tensor(np.where(pair, r[:, None] + r[None, :], 0.0), dtype=torch.float32,
-                                     device=device)
+        self.radii = radii
+        self.pairs = list(zip(i.tolist(), j.tolist()))
+        as_index = lambda a: torch.as_tensor(a, device=device)  # noqa: E731
+        self.p0, self.p1, self.q0, self.q1 = (as_index(x) for x in (ends[i, 0], ends[i, 1], ends[j, 0], ends[j, 1]))
+        self.reach = torch.as_tensor(radii[i] + radii[j], dtype=torch.float32, device=device)
 
     @staticmethod
     def _radius(pts: np.ndarray, a: np.ndarray, b: np.ndarray) -> float:
@@ -93,15 +87,25 @@ class SelfContact:
         dist = np.linalg.norm(rel - np.outer(rel @ axis, axis), axis=1)
         return float(np.percentile(dist, RADIUS_PERCENTILE)) * RADIUS_SCALE
 
-    def centres(self, joints: torch.Tensor) -> torch.Tensor:
-        """(B, S, 3) sphere centres."""
-        a, b = joints[:, self.A], joints[:, self.B]
-        return a + (b - a) * self.t
+    def distances(self, joints: torch.Tensor) -> torch.Tensor:
+        """(B, P) closest distance between the axes of every compared pair of segments (closest
+        points of two segments: the unconstrained solution, clamped, then each parameter
+        re-solved for the other and clamped)."""
+        p0, q0 = joints[:, self.p0], joints[:, self.q0]
+        u, v = joints[:, self.p1] - p0, joints[:, self.q1] - q0
+        w = p0 - q0
+        dot = lambda x, y: (x * y).sum(-1)  # noqa: E731
+        a, b, c, d, e = dot(u, u), dot(u, v), dot(v, v), dot(u, w), dot(v, w)
+        a, c = a.clamp_min(1e-12), c.clamp_min(1e-12)
+        s = ((b * e - c * d) / (a * c - b * b).clamp_min(1e-12)).clamp(0.0, 1.0)
+        t = ((b * s + e) / c).clamp(0.0, 1.0)
+        s = ((b * t - d) / a).clamp(0.0, 1.0)
+        gap = w + s[..., None] * u - t[..., None] * v
+        return dot(gap, gap).add(1e-12).sqrt()
 
     def overlap(self, joints: torch.Tensor) -> torch.Tensor:
-        """(B, S, S) overlap in metres of every compared sphere pair (0 when apart or not compared)."""
-        c = self.centres(joints)
-        return torch.relu(self.reach - torch.cdist(c, c))
+        """(B, P) overlap in metres of every compared pair of capsules (0 when apart)."""
+        return torch.relu(self.reach - self.distances(joints))
 
     def __call__(self, joints: torch.Tensor) -> torch.Tensor:
-        return self.overlap(joints).square().sum((1, 2))
+        return self.overlap(joints).square().sum(1)

@@ -45,7 +45,7 @@ DEFINITIONS = f"""\
   (1 when a prompt requests none), averaged over samples.
 - **Penetration depth**: the max and the mean of -SDF over the penetrating vertices of a sample
   (0 when none penetrate), averaged over samples; shown in cm.
-- **Self-penetration** (interact's own): the largest overlap between the spheres laid along the
+- **Self-penetration** (interact's own): the largest overlap between the capsules laid along the
   body's limbs and trunk (`interact.body.self_contact`; segments one joint apart are not compared),
   averaged over samples; shown in cm.
 - **Check pass rate**: the fraction of samples whose suite checks all pass (geometry, not the

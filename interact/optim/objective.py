@@ -8,7 +8,7 @@
 - floating: the body's closest vertex to the scene must touch it;
 - balance: for standing-like postures the centre of mass lies over the feet;
 - limits / pose_reg / hand_reg: anatomical joint limits and regularisers;
-- self_penetration: overlap of the spheres along the limbs and trunk (a hand through a thigh);
+- self_penetration: overlap of the capsules along the limbs and trunk (a hand through a thigh);
 - text: the pose-text score of the prompt's pose phrases (posecodes matched by meaning), and
   alignment: the wordless pose encoder's cosine to the phrases (smoothed over noisy copies; a
   small secondary weight, since alone it can be gamed).
@@ -28,6 +28,7 @@ STANDING = ("standing", "walking", "leaning")
 # foot flat on the floor, buttocks on a seat, a back on a mattress), small for reaching parts.
 CONTACT_SHARE = {"sole": 0.4, "buttocks": 0.3, "back": 0.3, "upper_back": 0.3, "lower_back": 0.3,
                  "fingertips": 0.6}
+TOUCH_MARGIN = 0.001   # metres: the penetration margin of the body parts a contact asks for
 BENEATH = 0.01   # metres: a contact on a part's face has the part this far beneath it
 UPRIGHT = ("standing", "walking", "sitting", "kneeling", "riding")
 
@@ -65,12 +66,13 @@ class Objective:
             keep = local >= 0
             self.targets.append((t, torch.as_tensor(local[keep], device=dev), self._group_index(t, keep, dev)))
         # the penetration margin keeps a few millimetres of air, except for the parts meant to
-        # touch: those may rest on the surface itself (a hand's fingers on keys, not above them)
+        # touch: those rest on the surface itself (a hand's fingers on keys, not above them),
+        # kept a hair outside it
         touching = [t.vertex_ids for t in problem.targets]
         touching += [problem.body.parts[t.body_part.split("_", 1)[0] + "_hand"] for t in problem.targets
                      if base_name(t.body_part) in HAND_PARTS and t.body_part.startswith(("left_", "right_"))]
         margin = np.full(n_all, config.penetration_margin, dtype=np.float32)
-        margin[np.concatenate(touching) if touching else []] = 0.0
+        margin[np.concatenate(touching) if touching else []] = TOUCH_MARGIN
         self.margin = torch.as_tensor(margin if vertex_ids is None else margin[vertex_ids], device=dev)
         soles = position[problem.sole_ids]
         self.soles = torch.as_tensor(soles[soles >= 0], device=dev)

@@ -1,5 +1,6 @@
-"""Self-penetration spheres: none in natural postures, a hand pushed through a thigh is caught,
-the gradient separates the limbs, and any model file gets its spheres."""
+"""Self-penetration capsules: none in natural postures, a hand pushed through a thigh is caught,
+the gradient separates the limbs, any model file gets its capsules, and the closest distance of
+two segments matches a brute-force search."""
 
 import numpy as np
 import pytest
@@ -17,13 +18,13 @@ def body():
 
 
 @pytest.fixture(scope="module")
-def spheres(body):
+def capsules(body):
     return SelfContact(body)
 
 
-def test_radii_are_body_sized(body, spheres):
+def test_radii_are_body_sized(body, capsules):
     names = body.joint_names
-    r = {names[a]: rad for (a, _), rad in zip(spheres.segments, spheres.radii)}
+    r = {names[a]: rad for (a, _), rad in zip(capsules.segments, capsules.radii)}
     assert 0.04 < r["left_hip"] < 0.09          # thigh
     assert 0.015 < r["left_elbow"] < 0.04       # forearm
     assert r["left_hip"] > r["left_knee"] > r["left_elbow"]
@@ -31,12 +32,12 @@ def test_radii_are_body_sized(body, spheres):
 
 
 @pytest.mark.parametrize("posture", ["standing", "sitting", "kneeling", "squatting", "lying"])
-def test_natural_postures_do_not_overlap(body, spheres, posture):
+def test_natural_postures_do_not_overlap(body, capsules, posture):
     joints = body(body_pose=seed_pose(posture).reshape(1, -1)).joints
-    assert float(spheres.overlap(joints).max()) < 0.005
+    assert float(capsules.overlap(joints).max()) < 0.005
 
 
-def test_hand_through_thigh_is_penetration_and_the_gradient_separates(body, spheres):
+def test_hand_through_thigh_is_penetration_and_the_gradient_separates(body, capsules):
     names = list(body.joint_names)
     joints = body(body_pose=seed_pose("sitting").reshape(1, -1)).joints.detach().clone()
     thigh = 0.5 * (joints[0, names.index("left_hip")] + joints[0, names.index("left_knee")])
@@ -44,18 +45,32 @@ def test_hand_through_thigh_is_penetration_and_the_gradient_separates(body, sphe
     for name in ("right_wrist", "right_middle1"):    # the whole hand moved into the left thigh
         joints[0, names.index(name)] += shift
     joints.requires_grad_(True)
-    pen = spheres(joints)
-    assert float(spheres.overlap(joints).detach().max()) > 0.04
+    pen = capsules(joints)
+    assert float(capsules.overlap(joints).detach().max()) > 0.04
     pen.sum().backward()
     g = joints.grad[0, names.index("right_wrist")]
     assert torch.isfinite(joints.grad).all() and float(g.norm()) > 0
     stepped = joints.detach() - 1e-3 * joints.grad / joints.grad.norm()
-    assert float(spheres(stepped)) < float(pen.detach())
+    assert float(capsules(stepped)) < float(pen.detach())
 
 
-def test_any_model_file_gets_spheres(tmp_path):
+def test_any_model_file_gets_capsules(tmp_path):
     model = BodyModel.from_file(write_npz(make_arrays("smpl"), tmp_path / "SMPL_NEUTRAL.npz"))
     sc = SelfContact(model)
     assert len(sc.segments) == 13 and np.all(sc.radii > 0)
     out = model(body_pose=torch.zeros(2, 69))
     assert sc(out.joints).shape == (2,)
+
+
+def test_segment_distance_matches_brute_force(capsules):
+    rng = np.random.default_rng(0)
+    joints = torch.tensor(rng.normal(scale=0.3, size=(4, 52, 3)), dtype=torch.float32)
+    got = capsules.distances(joints).numpy()
+    s = np.linspace(0, 1, 401)
+    for b in range(4):
+        for k, (i, j) in enumerate(capsules.pairs[:40]):
+            (a0, a1), (b0, b1) = capsules.segments[i], capsules.segments[j]
+            P = joints[b, a0].numpy() + s[:, None] * (joints[b, a1] - joints[b, a0]).numpy()
+            Q = joints[b, b0].numpy() + s[:, None] * (joints[b, b1] - joints[b, b0]).numpy()
+            brute = np.linalg.norm(P[:, None] - Q[None], axis=-1).min()
+            assert got[b, k] == pytest.approx(brute, abs=2e-3)

@@ -1,5 +1,5 @@
 """Contact terms: fingertips touch finger by finger (the thumb free), contacts on a part's face
-count on the face and not on its edge, parts meant to touch may rest on surfaces (no margin),
+count on the face and not on its edge, parts meant to touch rest on surfaces (a 1 mm margin, not 4),
 and self-penetration is one of the reported terms."""
 
 import numpy as np
@@ -8,7 +8,7 @@ import torch
 
 from interact.body import BodyModel
 from interact.optim.config import OptimConfig
-from interact.optim.objective import Objective, contact_distance
+from interact.optim.objective import TOUCH_MARGIN, Objective, contact_distance
 from interact.optim.problem import Problem
 from interact.scene import Scene
 from interact.text.parse import parse
@@ -52,12 +52,13 @@ def test_touching_the_keys_means_their_top_not_their_front_edge(piano):
     assert float(contact_distance(t, on_edge)) > 0.004
 
 
-def test_parts_meant_to_touch_have_no_penetration_margin(piano):
+def test_parts_meant_to_touch_have_a_hair_of_penetration_margin(piano):
     cfg = OptimConfig()
     obj = Objective(piano, cfg, None)
     margin = obj.margin.numpy()
     hand = piano.body.parts["left_hand"]
-    assert np.all(margin[hand] == 0.0) and np.all(margin[piano.body.parts["buttocks"]] == 0.0)
+    assert np.all(margin[hand] == TOUCH_MARGIN) and np.all(margin[piano.body.parts["buttocks"]] == TOUCH_MARGIN)
+    assert TOUCH_MARGIN < cfg.penetration_margin
     assert np.all(margin[piano.body.parts["head"]] == cfg.penetration_margin)
 
 
