@@ -1,4 +1,4 @@
-"""The batch runner on a tiny suite (config fast, 3 candidates, 60 iterations: a few seconds a
+"""The batch runner on a tiny suite (config fast, 3 candidates, 24 iterations: a few seconds a
 sample): a run interrupted after its first sample resumes without redoing it; a failing prompt is
 recorded and the run goes on; Ray with 2 local workers gives the same per-sample results."""
 
@@ -23,7 +23,7 @@ REPO = Path(__file__).resolve().parents[2]
 TINY = """\
 name: tiny
 description: two prompts and one nothing can satisfy
-defaults: {config: {preset: fast, candidates: 3, iters: 60}, seed: 3, samples: 1}
+defaults: {config: {preset: fast, candidates: 3, iters: 24}, seed: 3, samples: 1}
 prompts:
   - scene: bench
     text: sitting on the bench
@@ -50,6 +50,12 @@ def _finished(out: Path) -> list[Path]:
     return sorted(p for p in (out / "samples").glob("*/sample.json") if not p.parent.name.startswith("."))
 
 
+def _default_sigint():
+    """A shell that starts a job in the background makes it ignore SIGINT, and Python keeps an
+    ignored SIGINT ignored: give the child the default so that Ctrl-C reaches it."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 @pytest.fixture(scope="module")
 def local_run(tiny, tmp_path_factory):
     """Run 1: `interact evaluate` in a subprocess (in-process samples), Ctrl-C (SIGINT to its process
@@ -60,11 +66,11 @@ def local_run(tiny, tmp_path_factory):
     t0 = time.perf_counter()
     proc = subprocess.Popen([sys.executable, "-m", "interact", "evaluate", "--suite", str(tiny), "--out", str(out),
                              "--workers", "0"], cwd=REPO, env=env, stdout=log, stderr=subprocess.STDOUT,
-                            start_new_session=True)
+                            start_new_session=True, preexec_fn=_default_sigint)
     try:
         deadline = time.time() + 120
         while not _finished(out) and proc.poll() is None and time.time() < deadline:
-            time.sleep(0.05)
+            time.sleep(0.2)
         assert _finished(out), "the first run wrote no sample"
         first = _finished(out)[0]
         first_mtime = first.stat().st_mtime_ns
