@@ -140,6 +140,11 @@ class BodyModel:
         return f"{self.kind}:{Path(self.data.source).name}"
 
     @cached_property
+    def dominant_joint(self) -> np.ndarray:
+        """(V,) index of the joint with the largest skinning weight on each vertex."""
+        return np.asarray(self.data.weights).argmax(1)
+
+    @cached_property
     def parts(self) -> dict[str, np.ndarray]:
         """Body-part vertex groups (see `interact.body.parts`), derived from weights and geometry."""
         from interact.body.parts import body_parts

@@ -25,12 +25,11 @@ def _vertex_normals(v: np.ndarray, faces: np.ndarray) -> np.ndarray:
 def body_parts(model) -> dict[str, np.ndarray]:
     """Vertex-id groups for `model` (a `BodyModel`) in its rest pose at zero shape."""
     v = model.data.v_template.astype(np.float64)
-    W = model.data.weights
     J = model.data.J_regressor.astype(np.float64) @ v
     names = list(model.joint_names)
     idx = {n: i for i, n in enumerate(names)}
     normals = _vertex_normals(v, model.faces)
-    dominant = W.argmax(1)
+    dominant = model.dominant_joint
     scale = (v[:, UP].max() - v[:, UP].min()) / 1.7
     fwd, up = normals[:, FORWARD], normals[:, UP]
 

@@ -59,7 +59,7 @@ class SelfContact:
             rest = model.shaped()
             verts = rest.v_rest[0].cpu().numpy()
             J = rest.J_rest[0].cpu().numpy()
-        dominant = model.weights.argmax(1).cpu().numpy()
+        dominant = model.dominant_joint
         radii = np.array([self._radius(verts[dominant == a], J[a], J[b]) for a, b in segs])
         hops = _hops(np.asarray(model.parents))
         near = np.array([[min(hops[x, y] for x in segs[i] for y in segs[j]) for j in range(len(segs))]

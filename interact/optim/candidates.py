@@ -17,6 +17,8 @@ from interact.body.prior import relaxed_hand, seed_pose
 from interact.body.rotations import matrix_to_rot6d, rotation_about
 from interact.optim.problem import HAND_PARTS, base_name
 
+BACK_PARTS = ("back", "upper_back", "lower_back", "buttocks")   # what leans back against a wall or backrest
+
 
 def yaw_facing(direction: np.ndarray) -> float:
     """Yaw that makes an upright body face the horizontal `direction`."""
@@ -35,7 +37,7 @@ def _facing(problem, support_xy: np.ndarray) -> np.ndarray | None:
     """Direction the body should face: toward the parts the hands must reach, else the support
     object's usual facing, else None (free)."""
     leaning = [t for t in problem.targets if t.relation.kind == "against"]
-    backs = [t for t in leaning if base_name(t.body_part) in ("back", "upper_back", "lower_back", "buttocks")]
+    backs = [t for t in leaning if base_name(t.body_part) in BACK_PARTS]
     if backs:  # back against a wall or backrest: face away from it
         obj = problem.scene.owner(backs[0].object_part)
         if obj.type == "wall" or problem.support_on_floor:
@@ -70,7 +72,7 @@ def _support_points(problem, rng, n: int) -> tuple[np.ndarray, float]:
             front = np.asarray(obj.front, dtype=float)[:2]
             front = front / max(np.linalg.norm(front), 1e-6)
             half = 0.5 * (t.bounds[1, :2] - t.bounds[0, :2])
-            gap = 0.12 if base_name(t.body_part) in ("back", "upper_back", "lower_back", "buttocks") else 0.35
+            gap = 0.12 if base_name(t.body_part) in BACK_PARTS else 0.35
             dist = abs(front @ half) + gap
             side = np.array([-front[1], front[0]])
             width = abs(side @ half)
@@ -94,9 +96,9 @@ def _support_points(problem, rng, n: int) -> tuple[np.ndarray, float]:
         f = np.asarray(problem.scene.owner(s.object_part).facing, dtype=float)[:2]
         if np.linalg.norm(f) > 1e-6:
             f = f / np.linalg.norm(f)
-            reach = max(abs(f @ span[:2]) - 0.15, 0.0)
+            edge = max(abs(f @ span[:2]) - 0.15, 0.0)
             along = (xy - centre[:2]) @ f              # keep the sideways spread, move toward the edge
-            xy = xy + np.outer(reach - along, f)
+            xy = xy + np.outer(edge - along, f)
     top = s.top if s.top is not None else hi[2]
     return xy, top
 

@@ -77,6 +77,11 @@ class Objective:
         soles = position[problem.sole_ids]
         self.soles = torch.as_tensor(soles[soles >= 0], device=dev)
         self.limits = joint_limits().to(dev)
+        # the torso stays near vertical for upright postures and for a back leaning against something
+        back_lean = any(t.relation.kind == "against" and base_name(t.body_part) in ("back", "upper_back", "lower_back")
+                        for t in problem.targets)
+        self.upright = problem.posture in UPRIGHT or back_lean
+        self.upright_cos = 0.93 if problem.posture in ("sitting", "riding", "kneeling") or back_lean else 0.97  # ~22 / ~14 deg
 
     @staticmethod
     def _group_index(t, keep: np.ndarray, dev):
@@ -124,13 +129,10 @@ class Objective:
             terms["balance"] = torch.relu((com - support).norm(dim=-1) - 0.05) ** 2
         else:
             terms["balance"] = zero
-        back_lean = any(t.relation.kind == "against" and base_name(t.body_part) in ("back", "upper_back", "lower_back")
-                        for t, _, _ in self.targets)
-        if self.p.posture in UPRIGHT or back_lean:  # torso near vertical unless the text says otherwise
+        if self.upright:  # torso near vertical unless the text says otherwise
             spine = joints[:, 12] - joints[:, 0]
             cos = spine[:, 2] / spine.norm(dim=-1).clamp_min(1e-6)
-            limit = 0.93 if self.p.posture in ("sitting", "riding", "kneeling") or back_lean else 0.97  # ~22 / ~14 deg
-            terms["upright"] = torch.relu(limit - cos) ** 2
+            terms["upright"] = torch.relu(self.upright_cos - cos) ** 2
         else:
             terms["upright"] = zero
         body_pose = params["body_pose"]

@@ -109,7 +109,7 @@ class Problem:
         a mouse's side). None for other parts, and for a model without finger joints."""
         if base_name(body_part) != "fingertips":
             return None
-        dominant = body.weights[torch.as_tensor(ids)].argmax(1).cpu().numpy()
+        dominant = body.dominant_joint[ids]
         groups = [ids[dominant == j] for j in np.unique(dominant) if "thumb" not in body.joint_names[j]]
         return groups if len(groups) > 1 else None
 

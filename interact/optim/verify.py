@@ -16,7 +16,7 @@ def verify_candidates(problem, verts: torch.Tensor, joints: torch.Tensor, terms:
     requested posecode and whether it holds, and the objective terms."""
     with torch.no_grad():
         d_scene = problem.scene_grid(verts).cpu().numpy()
-        self_overlap = problem.self_contact.overlap(joints).flatten(1).amax(1).cpu().numpy()   # (B,) metres
+        self_overlap = problem.self_contact.overlap(joints).amax(1).cpu().numpy()   # (B,) metres
         rel_dist = {}
         for t in problem.targets:
             key = (t.relation.body_part, t.relation.object_part, t.relation.kind)

@@ -24,6 +24,7 @@ import torch
 import torch.nn as nn
 import torch.nn.functional as F
 
+from interact.body.lbs import KinematicChain
 from interact.body.rotations import axis_angle_to_matrix, matrix_to_rot6d
 
 ASSETS = Path(__file__).resolve().parent / "assets"
@@ -45,7 +46,7 @@ GENERIC_REST = [
 TO_WORLD = (math.pi / 2, 0.0, 0.0)
 
 
-_CHAIN = None
+_CHAIN = KinematicChain(np.asarray(PARENTS))
 
 
 def forward_kinematics(rest: torch.Tensor, rotmats: torch.Tensor, root: torch.Tensor) -> torch.Tensor:
@@ -54,13 +55,6 @@ def forward_kinematics(rest: torch.Tensor, rotmats: torch.Tensor, root: torch.Te
     The root rotates about the origin. Evaluated level by level of the tree (the body core's
     `KinematicChain`), not joint by joint: the optimiser calls this every iteration.
     """
-    global _CHAIN
-    if _CHAIN is None:
-        import numpy as np
-
-        from interact.body.lbs import KinematicChain
-
-        _CHAIN = KinematicChain(np.asarray(PARENTS))
     B = rotmats.shape[0]
     rot = torch.cat([root[:, None], rotmats], 1)
     joints, _, _ = _CHAIN(rot, rest.expand(B, -1, -1))
