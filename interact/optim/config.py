@@ -27,6 +27,7 @@ class Stage:
 @dataclass
 class Weights:
     contact: float = 60.0
+    palm: float = 20.0
     on_surface: float = 400.0
     penetration: float = 3000.0
     floating: float = 300.0

@@ -7,6 +7,7 @@
   with a small margin, normalised by the vertex count;
 - floating: the body's closest vertex to the scene must touch it;
 - balance: for standing-like postures the centre of mass lies over the feet;
+- palm: a hand touching a part's face turns its palm to it (hands on keys rest palm down);
 - limits / pose_reg / hand_reg: anatomical joint limits and regularisers;
 - self_penetration: overlap of the capsules along the limbs and trunk (a hand through a thigh);
 - text: the pose-text score of the prompt's pose phrases (posecodes matched by meaning), and
@@ -28,9 +29,15 @@ STANDING = ("standing", "walking", "leaning")
 # foot flat on the floor, buttocks on a seat, a back on a mattress), small for reaching parts.
 CONTACT_SHARE = {"sole": 0.4, "buttocks": 0.3, "back": 0.3, "upper_back": 0.3, "lower_back": 0.3,
                  "fingertips": 0.6}
-TOUCH_MARGIN = 0.001   # metres: the penetration margin of the body parts a contact asks for
+# metres: the penetration margin of the body parts a contact asks for. Below zero: skin gives a
+# millimetre, and a margin above the surface would fight the contact's pull toward it (fingers
+# bounce off the keys and hover a centimetre above them)
+TOUCH_MARGIN = -0.001
 BENEATH = 0.01   # metres: a contact on a part's face has the part this far beneath it
 UPRIGHT = ("standing", "walking", "sitting", "kneeling", "riding")
+PALM_COS = 0.77      # a hand on a face turns its palm to it, within about 40 degrees
+PALM_LIFT = 0.035    # metres: fingertips on a face keep the palm this close (fingers curved, not on end)
+HANDS_APART = 0.15   # metres between the palms of two hands on one face (side by side, not stacked)
 
 
 def softmin(x: torch.Tensor, tau: float, dim: int = -1) -> torch.Tensor:
@@ -65,9 +72,10 @@ class Objective:
             local = position[t.vertex_ids]
             keep = local >= 0
             self.targets.append((t, torch.as_tensor(local[keep], device=dev), self._group_index(t, keep, dev)))
+        self.palms = [(t, *(torch.as_tensor(position[ids], device=dev) for ids in t.palm))
+                      for t in problem.targets if t.palm is not None and (position[np.concatenate(t.palm)] >= 0).all()]
         # the penetration margin keeps a few millimetres of air, except for the parts meant to
-        # touch: those rest on the surface itself (a hand's fingers on keys, not above them),
-        # kept a hair outside it
+        # touch: those may press a millimetre in (a hand's fingers on keys, not above them)
         touching = [t.vertex_ids for t in problem.targets]
         touching += [problem.body.parts[t.body_part.split("_", 1)[0] + "_hand"] for t in problem.targets
                      if base_name(t.body_part) in HAND_PARTS and t.body_part.startswith(("left_", "right_"))]
@@ -118,6 +126,22 @@ class Objective:
                 low = softmin(pts @ t.normal, tau=0.005)
                 on_surface = on_surface + torch.relu(t.top - low) ** 2
         terms["contact"] = contact
+        palm = zero
+        for t, palm_ids, back_ids in self.palms:
+            centre = verts[:, palm_ids].mean(1)
+            facing = centre - verts[:, back_ids].mean(1)
+            cos = (facing @ t.normal) / facing.norm(dim=-1).clamp_min(1e-6)
+            palm = palm + torch.relu(cos + PALM_COS) ** 2
+            if t.groups is not None:  # fingertips on a face: the palm hovers over it, fingers curved, not on end
+                palm = palm + 10.0 * torch.relu(t.grid(centre[:, None])[:, 0] - PALM_LIFT)
+        # both hands on one face sit side by side, not stacked (a hand on the other's back)
+        centres = {}
+        for t, palm_ids, _ in self.palms:
+            centres.setdefault(t.object_part, []).append(verts[:, palm_ids].mean(1))
+        for pair in centres.values():
+            if len(pair) == 2:
+                palm = palm + 10.0 * torch.relu(HANDS_APART - (pair[0] - pair[1]).norm(dim=-1))
+        terms["palm"] = palm
         terms["on_surface"] = on_surface
         terms["floating"] = torch.relu(softmin(d_scene, tau=0.005)) ** 2
         # gravity: the body's potential energy (mean vertex height); what no contact holds up

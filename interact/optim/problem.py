@@ -47,6 +47,7 @@ class ContactTarget:
     centroid: np.ndarray      # (3,) centre of the part's surface
     bounds: np.ndarray        # (2,3) part bounds
     groups: list | None = None  # vertex ids of each piece that must touch on its own (each fingertip)
+    palm: tuple | None = None   # (palm ids, back-of-hand ids): a hand touching a face turns its palm to it
 
     @property
     def is_support(self) -> bool:
@@ -80,7 +81,8 @@ class Problem:
                     grid=scene.part_grid(rel.object_part, device),
                     normal=normal if rel.kind in SIDED_KINDS else None, top=top if rel.kind in SIDED_KINDS else None,
                     centroid=np.asarray(mesh.centroid), bounds=np.asarray(mesh.bounds),
-                    groups=self._groups(body, bp, parts[bp])))
+                    groups=self._groups(body, bp, parts[bp]),
+                    palm=self._palm(body, bp) if rel.kind in SIDED_KINDS and normal is not None else None))
         self.posture = intent.posture or self._posture_from_support()
         phrases = list(intent.pose_phrases)
         self.text = None
@@ -98,6 +100,8 @@ class Problem:
         self.self_contact = SelfContact(body, self.device)
         self.hand_contact = any(base_name(t.body_part) in HAND_PARTS for t in self.targets)
         self.fingertip_contact = any(t.groups is not None for t in self.targets)
+        self.palm_ids = np.concatenate([np.concatenate(t.palm) for t in self.targets if t.palm is not None] or
+                                       [np.zeros(0, dtype=np.int64)])
         sole_ids = [parts["left_sole"], parts["right_sole"]]
         self.sole_ids = np.concatenate(sole_ids)
 
@@ -112,6 +116,26 @@ class Problem:
         dominant = body.dominant_joint[ids]
         groups = [ids[dominant == j] for j in np.unique(dominant) if "thumb" not in body.joint_names[j]]
         return groups if len(groups) > 1 else None
+
+    @staticmethod
+    def _palm(body, body_part: str, k: int = 12) -> tuple | None:
+        """Vertices that give a hand's palm direction (palm centre minus back of the hand), for a
+        hand part touching a face: hands on keys or on a table rest palm down, not on their edge.
+        Chosen on the rest mesh (palms face -Y there); None for other parts."""
+        side = body_part.split("_", 1)[0]
+        if base_name(body_part) not in HAND_PARTS or side not in ("left", "right"):
+            return None
+        parts = body.parts
+        v = body.v_template.cpu().numpy()
+        palm = parts[f"{side}_palm"]
+        core = np.setdiff1d(parts[f"{side}_hand"], np.concatenate([parts[f"{side}_fingers"], parts[f"{side}_thumb"], palm]))
+        if len(palm) < k or len(core) < k:
+            return None
+        centre = v[palm].mean(0)
+        palm = palm[np.argsort(np.linalg.norm(v[palm] - centre, axis=1))[:k]]
+        top = np.array([centre[0], v[core, 1].max(), centre[2]])   # the back of the hand, above the palm's centre
+        back = core[np.argsort(np.linalg.norm(v[core] - top, axis=1))[:k]]
+        return palm, back
 
     @staticmethod
     def _implied_relations(intent, scene) -> list:

@@ -1,5 +1,5 @@
 """Contact terms: fingertips touch finger by finger (the thumb free), contacts on a part's face
-count on the face and not on its edge, parts meant to touch rest on surfaces (a 1 mm margin, not 4),
+count on the face and not on its edge, parts meant to touch may press 1 mm in (no margin of air),
 and self-penetration is one of the reported terms."""
 
 import numpy as np
@@ -52,13 +52,13 @@ def test_touching_the_keys_means_their_top_not_their_front_edge(piano):
     assert float(contact_distance(t, on_edge)) > 0.004
 
 
-def test_parts_meant_to_touch_have_a_hair_of_penetration_margin(piano):
+def test_parts_meant_to_touch_may_press_a_millimetre_in(piano):
     cfg = OptimConfig()
     obj = Objective(piano, cfg, None)
     margin = obj.margin.numpy()
     hand = piano.body.parts["left_hand"]
     assert np.all(margin[hand] == TOUCH_MARGIN) and np.all(margin[piano.body.parts["buttocks"]] == TOUCH_MARGIN)
-    assert TOUCH_MARGIN < cfg.penetration_margin
+    assert -0.002 <= TOUCH_MARGIN <= 0.0 < cfg.penetration_margin   # at or just under the surface: no fight with the contact
     assert np.all(margin[piano.body.parts["head"]] == cfg.penetration_margin)
 
 
@@ -72,3 +72,28 @@ def test_self_penetration_is_a_reported_term(piano):
     with torch.no_grad():
         terms = _evaluate(shaped, obj, params, seeds, relaxed)
     assert terms["self_penetration"].shape == (2,) and torch.isfinite(terms["self_penetration"]).all()
+
+
+def test_a_hand_touching_a_face_turns_its_palm_to_it(piano):
+    """Palms down over the keys cost nothing for their orientation; the same hands turned on their
+    edge (the arms rolled a quarter turn) cost about 0.77^2 each, and hands held higher above the
+    keys cost more (the palm stays within PALM_LIFT of the face)."""
+    from interact.optim.candidates import pose_bodies, world_rotation
+
+    t = _target(piano, "left_fingertips")
+    assert t.palm is not None and _target(piano, "buttocks").palm is None
+    obj = Objective(piano, OptimConfig(), None)
+    body = piano.body
+    pose = torch.zeros(3, 63)
+    for side, sign in (("left", 1.0), ("right", -1.0)):   # roll each arm about its own axis (SMPL x)
+        pose[1, 3 * (body.joint_names.index(f"{side}_shoulder") - 1)] = sign * np.pi / 2
+    R = world_rotation(0.0, lying=False)[None].repeat(3, 1, 1)   # T-pose upright: palms face the floor
+    out = pose_bodies(body.shaped(), R, pose, None, torch.zeros(3, 3))
+    palm_z = out.vertices[0, torch.as_tensor(t.palm[0]), 2].mean()
+    lift = torch.tensor([[0.0, 0.0, 0.74 - float(palm_z)]])          # palms 2 cm above the keys' top
+    transl = lift.repeat(3, 1) + torch.tensor([[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.1]])
+    out = pose_bodies(body.shaped(), R, pose, None, transl)
+    params = {"body_pose": pose, "orient6d": torch.zeros(3, 6), "transl": transl}
+    palm = obj.terms(out.vertices, out.joints, params, pose, None)["palm"]
+    assert 0.8 < float(palm[1] - palm[0]) < 1.6                     # two hands on edge: about 2 x 0.77^2
+    assert float(palm[2] - palm[0]) > 0.5                           # 10 cm higher: at least one palm too far
