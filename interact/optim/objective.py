@@ -143,7 +143,9 @@ class Objective:
                 palm = palm + 10.0 * torch.relu(HANDS_APART - (pair[0] - pair[1]).norm(dim=-1))
         terms["palm"] = palm
         terms["on_surface"] = on_surface
-        terms["floating"] = torch.relu(softmin(d_scene, tau=0.005)) ** 2
+        # the true closest vertex: a soft minimum over thousands of vertices lies centimetres below
+        # it, which hid a body floating 3-4 cm above the floor
+        terms["floating"] = torch.relu(d_scene.amin(1)) ** 2
         # gravity: the body's potential energy (mean vertex height); what no contact holds up
         # rests on whatever is below it. Strongest lying down, where nothing else keeps limbs down.
         terms["gravity"] = verts[..., 2].mean(1) * (5.0 if self.p.posture == "lying" else 1.0)

@@ -97,3 +97,23 @@ def test_a_hand_touching_a_face_turns_its_palm_to_it(piano):
     palm = obj.terms(out.vertices, out.joints, params, pose, None)["palm"]
     assert 0.8 < float(palm[1] - palm[0]) < 1.6                     # two hands on edge: about 2 x 0.77^2
     assert float(palm[2] - palm[0]) > 0.5                           # 10 cm higher: at least one palm too far
+
+
+def test_floating_sees_a_gap_of_a_few_centimetres(piano):
+    """A body whose lowest point is 3 cm above the floor, clear of every object, floats: the term
+    is the gap squared (a soft minimum over thousands of vertices would lie below the gap and hide it)."""
+    from interact.optim.candidates import pose_bodies, world_rotation
+
+    obj = Objective(piano, OptimConfig(), None)
+    body = piano.body
+    pose = torch.zeros(1, 63)
+    R = world_rotation(0.0, lying=False)[None]
+    out = pose_bodies(body.shaped(), R, pose, None, torch.zeros(1, 3))
+    floor = piano.scene.floor_height or 0.0
+    spot = torch.tensor([[0.0, 2.5, 0.0]])                    # behind the bench, nothing near
+    spot[0, 2] = floor + 0.03 - out.vertices[0, :, 2].min()
+    out = pose_bodies(body.shaped(), R, pose, None, spot)
+    assert float(piano.scene_grid(out.vertices).min()) == pytest.approx(0.03, abs=0.004)
+    params = {"body_pose": pose, "orient6d": torch.zeros(1, 6), "transl": spot}
+    floating = float(obj.terms(out.vertices, out.joints, params, pose, None)["floating"][0])
+    assert floating == pytest.approx(0.03 ** 2, rel=0.25)
