@@ -117,3 +117,30 @@ def test_floating_sees_a_gap_of_a_few_centimetres(piano):
     params = {"body_pose": pose, "orient6d": torch.zeros(1, 6), "transl": spot}
     floating = float(obj.terms(out.vertices, out.joints, params, pose, None)["floating"][0])
     assert floating == pytest.approx(0.03 ** 2, rel=0.25)
+
+
+def test_two_hands_on_one_face_sit_side_by_side(piano):
+    """Palms down 2 cm over the keys: the right hand laid 5 cm beside the left costs
+    10 x (HANDS_APART - 0.05) more than laid 30 cm beside it."""
+    from interact.optim.candidates import pose_bodies, world_rotation
+    from interact.optim.objective import HANDS_APART
+
+    obj = Objective(piano, OptimConfig(), None)
+    body = piano.body
+    left, right = _target(piano, "left_fingertips"), _target(piano, "right_fingertips")
+    pose = torch.zeros(1, 63)
+    R = world_rotation(0.0, lying=False)[None]
+    out = pose_bodies(body.shaped(), R, pose, None, torch.zeros(1, 3))
+    lc = out.vertices[0, torch.as_tensor(left.palm[0])].mean(0)
+    keys = piano.scene.part_mesh("piano.keys").bounds
+    over = torch.tensor([0.3, 0.5 * (keys[0, 1] + keys[1, 1]), keys[1, 2] + 0.02], dtype=torch.float32)
+    verts = out.vertices + (over - lc)                        # the left palm 2 cm over the keys
+    rc = verts[0, torch.as_tensor(right.palm[0])].mean(0)
+    hand = torch.as_tensor(body.parts["right_hand"])
+    params = {"body_pose": pose, "orient6d": torch.zeros(1, 6), "transl": torch.zeros(1, 3)}
+    palm = []
+    for gap in (0.05, 0.30):
+        v = verts.clone()
+        v[0, hand] += over - rc - torch.tensor([gap, 0.0, 0.0])   # the right palm `gap` to the left one's right
+        palm.append(float(obj.terms(v, out.joints, params, pose, None)["palm"][0]))
+    assert palm[0] - palm[1] == pytest.approx(10 * (HANDS_APART - 0.05), abs=0.02)
