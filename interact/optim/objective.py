@@ -38,6 +38,7 @@ UPRIGHT = ("standing", "walking", "sitting", "kneeling", "riding")
 PALM_COS = 0.77      # a hand on a face turns its palm to it, within about 40 degrees
 PALM_LIFT = 0.035    # metres: fingertips on a face keep the palm this close (fingers curved, not on end)
 HANDS_APART = 0.15   # metres between the palms of two hands on one face (side by side, not stacked)
+PALM_PER_METRE = 10.0  # the palm term's cost per metre of palm too high or hands too close
 
 
 def softmin(x: torch.Tensor, tau: float, dim: int = -1) -> torch.Tensor:
@@ -133,14 +134,14 @@ class Objective:
             cos = (facing @ t.normal) / facing.norm(dim=-1).clamp_min(1e-6)
             palm = palm + torch.relu(cos + PALM_COS) ** 2
             if t.groups is not None:  # fingertips on a face: the palm hovers over it, fingers curved, not on end
-                palm = palm + 10.0 * torch.relu(t.grid(centre[:, None])[:, 0] - PALM_LIFT)
+                palm = palm + PALM_PER_METRE * torch.relu(t.grid(centre[:, None])[:, 0] - PALM_LIFT)
         # both hands on one face sit side by side, not stacked (a hand on the other's back)
         centres = {}
         for t, palm_ids, _ in self.palms:
             centres.setdefault(t.object_part, []).append(verts[:, palm_ids].mean(1))
         for pair in centres.values():
             if len(pair) == 2:
-                palm = palm + 10.0 * torch.relu(HANDS_APART - (pair[0] - pair[1]).norm(dim=-1))
+                palm = palm + PALM_PER_METRE * torch.relu(HANDS_APART - (pair[0] - pair[1]).norm(dim=-1))
         terms["palm"] = palm
         terms["on_surface"] = on_surface
         # the true closest vertex: a soft minimum over thousands of vertices lies centimetres below
