@@ -19,7 +19,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def main(argv=None) -> int:
     from interact.body import BodyModel
-    from interact.body.cli import place_on_floor, set_joint_rotation
+    from interact.body.params import place_on_floor, set_joint_rotation
     from interact.viz.render import render_views
 
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])

@@ -14,7 +14,7 @@ import pytest
 import torch
 
 from interact.body import BodyModel
-from interact.body.cli import place_on_floor
+from interact.body.params import place_on_floor
 
 ASSETS = Path(__file__).resolve().parents[2] / "interact" / "body" / "assets"
 FULL = ASSETS / "default_body.npz"

@@ -1,4 +1,4 @@
-"""`interact` entry point. Each stage registers its own subcommands (module `register(sub)`),
+"""`interact` entry point. Each command module here registers its subcommands (`register(sub)`),
 and imports heavy dependencies only inside the command, so `interact --help` stays fast."""
 
 from __future__ import annotations
@@ -13,12 +13,14 @@ from interact.errors import InteractError
 
 # Modules that define `register(subparsers)`; a module not yet present is skipped.
 COMMAND_MODULES = [
-    "interact.body.cli",
-    "interact.scene.cli",
-    "interact.text.cli",
-    "interact.optim.cli",
-    "interact.viz.cli",
-    "interact.eval.cli",
+    "interact.cli.body",
+    "interact.cli.scene",
+    "interact.cli.text",
+    "interact.cli.optimise",
+    "interact.cli.view",
+    "interact.cli.evaluate",
+    "interact.cli.simulate",
+    "interact.cli.animate",
 ]
 
 
