@@ -1,5 +1,6 @@
-"""Writing result folders safely: everything goes to a temporary folder beside the target and is
-moved into place only when complete, so no half-written folder ever looks like a result."""
+"""Writing folders safely (everything goes to a temporary folder beside the target and is moved
+into place only when complete, so no half-written folder ever looks like a result), and making
+data JSON-ready."""
 
 from __future__ import annotations
 
@@ -33,3 +34,21 @@ def atomic_folder(out: str | Path, overwrite: bool = False):
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
+
+
+def jsonable(x):
+    """`x` with numpy scalars and arrays turned into plain Python, recursively (anything else
+    unknown becomes its str), ready for `json.dumps`."""
+    import numpy as np
+
+    if isinstance(x, (np.floating, np.integer, np.bool_)):
+        return x.item()
+    if isinstance(x, np.ndarray):
+        return x.tolist()
+    if isinstance(x, (list, tuple)):
+        return [jsonable(v) for v in x]
+    if isinstance(x, dict):
+        return {str(k): jsonable(v) for k, v in x.items()}
+    if x is None or isinstance(x, (bool, int, float, str)):
+        return x
+    return str(x)

@@ -110,6 +110,16 @@ class BodyModel:
                                 "tools/build_default_body.py")
         return cls.from_file(path, **options)
 
+    @classmethod
+    def load(cls, body=None, gender: str = "neutral") -> "BodyModel":
+        """`body` as a model: None or 'default' gives the shipped body, a BodyModel is itself, a
+        path is a model file (`from_file`)."""
+        if body is None or (isinstance(body, str) and body == "default"):
+            return cls.default()
+        if isinstance(body, cls):
+            return body
+        return cls.from_file(body, gender=gender)
+
     def to(self, device) -> "BodyModel":
         device = torch.device(device)
         if device == self.device:

@@ -23,3 +23,17 @@ PART_NAMES = tuple(
     + [f"{s}_{p}" for p in SIDED + tuple(COMPOUND) for s in ("left", "right")]
     + sorted(PLURAL)
 )
+
+
+def sided(body_part: str) -> list[str]:
+    """A plural group name -> the sided part names that must each make contact ("hands" ->
+    left_hand, right_hand); any other name -> itself."""
+    if body_part in PLURAL:
+        single = PLURAL[body_part]
+        return [f"left_{single}", f"right_{single}"]
+    return [body_part]
+
+
+def base_name(part: str) -> str:
+    """`left_hand` -> `hand`; an unsided name is its own base."""
+    return part.split("_", 1)[1] if part.startswith(("left_", "right_")) else part

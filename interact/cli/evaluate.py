@@ -29,6 +29,7 @@ def register(sub) -> None:
 def run(args: argparse.Namespace) -> int:
     from interact.errors import InteractError
     from interact.eval.runner import evaluate
+    from interact.viz.preview import draw_preview
 
     if args.limit is not None and args.limit < 1:
         raise InteractError("--limit must be at least 1")
@@ -36,7 +37,7 @@ def run(args: argparse.Namespace) -> int:
         raise InteractError("--workers must be 0 (in this process) or more")
     s = evaluate(args.suite, args.out, workers=args.workers, backend=args.backend, address=args.address,
                  limit=args.limit, config=args.config, progress=False if args.quiet else None,
-                 retry_failed=args.retry_failed, run=not args.report_only)
+                 retry_failed=args.retry_failed, run=not args.report_only, draw=draw_preview)
     o = s["overall"]
     rate = "–" if o["pass_rate"] is None else f"{100 * o['pass_rate']:.0f}%"
     nc = "–" if o["non_collision"] is None else f"{o['non_collision']:.3f}"

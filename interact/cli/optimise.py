@@ -32,6 +32,8 @@ def run(args: argparse.Namespace) -> int:
 
     from interact.errors import InteractError
     from interact.optim.run import optimise
+    from interact.result import RESULT_FILES
+    from interact.viz.preview import draw_preview
 
     out = Path(args.out)
     if out.exists() and not args.overwrite:  # fail before any work
@@ -41,7 +43,7 @@ def run(args: argparse.Namespace) -> int:
                       progress=not args.quiet and sys.stderr.isatty(), gender=args.gender)
     for w in result.warnings:
         print(f"interact: warning: {w}", file=sys.stderr)
-    result.save(out, overwrite=args.overwrite, picture=not args.no_picture)
+    result.save(out, overwrite=args.overwrite, draw=None if args.no_picture else draw_preview)
     print(result.summary())
-    print(f"wrote      {out}/ ({', '.join(f for f in ('result.npz', 'body.ply', 'scene_with_body.ply', 'report.json', 'preview.png') if (out / f).exists())})")
+    print(f"wrote      {out}/ ({', '.join(f for f in RESULT_FILES if (out / f).exists())})")
     return 0

@@ -27,13 +27,14 @@ def register(sub) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from interact.errors import InteractError
-    from interact.viz.viewer import Viewer, load_result, script_keys
+    from interact.result import read_result
+    from interact.viz.viewer import Viewer, script_keys
 
     if args.width < 64 or args.height < 64:
         raise InteractError("--width and --height must be at least 64 pixels")
     if args.screenshot_after is not None and args.screenshot_after < 0:
         raise InteractError("--screenshot-after must be zero or more seconds")
     script_keys(args.keys)  # a typo fails before the slow part
-    data = load_result(args.path, scene=args.scene, body=args.body)
+    data = read_result(args.path, scene=args.scene, body=args.body)
     viewer = Viewer(data, width=args.width, height=args.height, candidate=args.candidate)
     return viewer.run(keys=args.keys, screenshot_after=args.screenshot_after)

@@ -4,10 +4,11 @@
     summary = evaluate("public", "out/eval", workers=2, backend="local", config="fast")
     summary["overall"]["pass_rate"], summary["overall"]["non_collision"]
 
-Modules: `metrics` (non-collision, contact, penetration, requested-contact accuracy, diversity),
-`checks` (geometric checks of a result), `suite` (suite YAML -> samples), `runner` (local pool /
-Ray, resumable), `report` (report.md, results.csv, summary.json, grid.png), `cli`
-(`interact evaluate`). Heavy dependencies load on first use.
+Modules: `checks` (geometric checks of a result), `suite` (suite YAML -> samples), `task` (one
+sample: optimise, check, record), `store` (the run folder, atomic and resumable), `backends`
+(local pool / Ray), `runner` (the run), `report` (report.md, results.csv, summary.json,
+grid.png). The metrics themselves live in `interact.measure`; the command is
+`interact.cli.evaluate`. Heavy dependencies load on first use.
 """
 
 __all__ = ["evaluate", "load_suite", "suite_names", "Suite", "Sample", "write_report", "run_checks"]

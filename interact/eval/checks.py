@@ -1,7 +1,8 @@
 """Geometric checks on a result: what a suite prompt's body must satisfy (geometry, never the score).
 
-    from interact.eval.checks import run_checks, load_result
-    result = load_result("out/piano")                      # or an `interact.optim.run.Result`
+    from interact.eval.checks import run_checks
+    from interact.result import read_result
+    result = read_result("out/piano")                      # or an `interact.optim.run.Result`
     run_checks([{"check": "feet_on", "part": "floor.surface", "within": 0.03}], result)
     # -> [{"check": "feet_on", "passed": True, "value": 0.004, "detail": "..."}]
 
@@ -14,12 +15,11 @@ A `result` needs `vertices (V,3)`, `joints (J,3)`, `body` (`.joint_names`, `.par
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 
+from interact import measure
 from interact.errors import InteractError
 
 # angle triplets (a, joint, c): the angle at `joint` between the segments to a and to c
@@ -177,18 +177,7 @@ class _Ctx:
     def part_distance(self, body_part: str, object_part: str) -> float:
         """Closest approach (m, 0 when touching or inside) of a body part to an object part; a plural
         group of sided parts ("soles") counts its worst side: every side must touch."""
-        from interact.body.parts_vocab import PLURAL
-
-        parts = self.r.body.parts
-        base = PLURAL.get(body_part)
-        sides = [f"{s}_{base}" for s in ("left", "right")] if base else []
-        groups = [p for p in sides if p in parts] or [body_part]
-        d = []
-        for g in groups:
-            ids = np.asarray(parts[g])
-            sdf = np.asarray(self.r.scene.part_sdf(object_part, self.V[ids]), np.float64)
-            d.append(max(float(sdf.min()), 0.0))
-        return max(d)
+        return measure.relation_distance_sided(self.r.scene, self.r.body.parts, self.V, body_part, object_part)
 
 
 def _result(name, passed, value, detail) -> dict:
@@ -215,7 +204,7 @@ def _combine(vals: dict, any_: bool, ok) -> tuple[bool, str]:
 # the checks
 
 def check_relation(c, x: _Ctx) -> dict:
-    tol = c.get("within", 0.02)
+    tol = c.get("within", measure.CONTACT_TOLERANCE)
     d = {p: x.part_distance(p, c["object_part"]) for p in _listed(c["body_part"])}
     any_ = c.get("any", False)
     passed, text = _combine(d, any_, lambda v: v <= tol)
@@ -356,17 +345,15 @@ def check_torso(c, x: _Ctx) -> dict:
 
 
 def check_non_collision(c, x: _Ctx) -> dict:
-    from interact.eval import metrics
-
-    lo = c.get("min", 0.98)
-    nc = metrics.non_collision(x.scene_sdf)
+    lo = c.get("min", measure.NON_COLLISION_MIN)
+    nc = measure.non_collision(x.scene_sdf)
     worst = float(-x.scene_sdf.min())
     return _result("non_collision", nc >= lo, nc, f"{nc:.4f} of vertices outside the scene (want >= {lo}); "
                    f"deepest {max(worst, 0):.3f} m")
 
 
 def check_penetration(c, x: _Ctx) -> dict:
-    hi = c.get("max", 0.02)
+    hi = c.get("max", measure.PENETRATION_MAX)
     depth = max(float(-x.scene_sdf.min()), 0.0)
     return _result("penetration", depth <= hi, depth, f"deepest vertex {depth:.3f} m inside the scene (want <= {hi})")
 
@@ -421,53 +408,4 @@ def run_checks(checks: list[dict], result) -> list[dict]:
     return [CHECKS[c["check"]](c, x) for c in checks]
 
 
-# ---------------------------------------------------------------------------------------------
-# results from a folder
-
-@dataclass
-class LoadedResult:
-    """What `run_checks` needs, rebuilt from a result folder (`interact optimise --out`)."""
-
-    prompt: str
-    intent: dict
-    scene: object
-    body: object
-    vertices: np.ndarray
-    joints: np.ndarray
-    params: dict
-    rows: list
-    report: dict
-
-
-def load_result(folder, body=None, scene=None) -> LoadedResult:
-    """Rebuild a result from `folder`'s result.npz and report.json, with its scene (from the report,
-    or `scene`) and the default body (or `body`: a BodyModel, path or 'default')."""
-    folder = Path(folder)
-    npz, rep = folder / "result.npz", folder / "report.json"
-    if not npz.is_file() or not rep.is_file():
-        raise InteractError(f"{folder} is not a result folder: it needs result.npz and report.json "
-                            "(made by interact optimise --out)")
-    report = json.loads(rep.read_text())
-    z = np.load(npz)
-    from interact.optim.run import load_body
-    from interact.scene import Scene
-
-    if scene is None:
-        sc = report.get("scene", {})
-        src = sc.get("source")
-        scene = Scene.load(src if src and Path(src).exists() else sc.get("name"))
-    elif isinstance(scene, (str, Path)):
-        scene = Scene.load(scene)
-    body = load_body(body)
-    if len(z["vertices"]) != body.num_vertices:
-        raise InteractError(f"{folder}: the result has {len(z['vertices'])} vertices but body {body.name} has "
-                            f"{body.num_vertices}; pass the body the result was made with")
-    best = dict(report.get("metrics", {}))
-    best.update(relations=report.get("checks", {}).get("relations", []),
-                posecodes=report.get("checks", {}).get("posecodes", []))
-    params = {k: z[k] for k in z.files if not k.startswith("candidates_") and k not in ("vertices", "joints", "faces")}
-    return LoadedResult(prompt=report.get("prompt", ""), intent=report.get("intent", {}), scene=scene, body=body,
-                        vertices=z["vertices"], joints=z["joints"], params=params, rows=[best], report=report)
-
-
-__all__ = ["CHECKS", "SPECS", "LoadedResult", "load_result", "run_checks", "validate_checks", "body_axes"]
+__all__ = ["CHECKS", "SPECS", "run_checks", "validate_checks", "body_axes"]

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from interact.eval import metrics
+from interact import measure
 
 METRICS = ("non_collision", "contact", "near_contact", "requested_contact_accuracy", "penetration_max",
            "penetration_mean", "self_penetration", "text_score")
@@ -41,7 +41,7 @@ DEFINITIONS = f"""\
   strict contact score above can read 0 for a body resting on a seat; this column shows it is
   touching within 1 cm.
 - **Requested-contact accuracy**: the fraction of the prompt's parsed relations (body part ->
-  object part) whose body part comes within {100 * metrics.CONTACT_TOLERANCE:.0f} cm of the object part
+  object part) whose body part comes within {100 * measure.CONTACT_TOLERANCE:.0f} cm of the object part
   (1 when a prompt requests none), averaged over samples.
 - **Penetration depth**: the max and the mean of -SDF over the penetrating vertices of a sample
   (0 when none penetrate), averaged over samples; shown in cm.
@@ -106,7 +106,7 @@ def diversity(out: Path, records: list[dict]) -> dict:
     if poses and len({p.size for p in poses}) == 1:
         X = np.stack(poses)
         for k in DIVERSITY_K:
-            res[f"k{k}"] = metrics.diversity(X, k=k) if len(X) >= 2 * k else None
+            res[f"k{k}"] = measure.diversity(X, k=k) if len(X) >= 2 * k else None
     return res
 
 

@@ -15,7 +15,8 @@ import torch
 
 from interact.body.prior import relaxed_hand, seed_pose
 from interact.body.rotations import matrix_to_rot6d, rotation_about
-from interact.optim.problem import HAND_PARTS, base_name
+from interact.body.parts_vocab import base_name
+from interact.optim.problem import HAND_PARTS
 
 BACK_PARTS = ("back", "upper_back", "lower_back", "buttocks")   # what leans back against a wall or backrest
 

@@ -22,7 +22,8 @@ import torch
 
 from interact.body.prior import joint_limits, limit_penalty
 from interact.body.rotations import rot6d_to_matrix
-from interact.optim.problem import HAND_PARTS, base_name
+from interact.body.parts_vocab import base_name
+from interact.optim.problem import HAND_PARTS
 
 STANDING = ("standing", "walking", "leaning")
 # Share of a body part's vertices that must touch: large for the parts that bear weight (a

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
-from interact.body.parts_vocab import PLURAL
+from interact.body.parts_vocab import base_name, sided
 from interact.body.self_contact import SelfContact
 from interact.errors import InteractError
 
@@ -19,18 +19,6 @@ HAND_PARTS = ("hand", "fingers", "fingertips", "palm", "thumb")
 # relations made from the side a part's normal points to (sit ON the seat, fingers touch the keys
 # from above: not against the seat's side or the keys' front edge)
 SIDED_KINDS = ("on", "touching")
-
-
-def sided(body_part: str) -> list[str]:
-    """A plural or unsided group name -> the sided part names that must each make contact."""
-    if body_part in PLURAL:
-        single = PLURAL[body_part]
-        return [f"left_{single}", f"right_{single}"]
-    return [body_part]
-
-
-def base_name(part: str) -> str:
-    return part.split("_", 1)[1] if part.startswith(("left_", "right_")) else part
 
 
 @dataclass

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -14,9 +13,6 @@ from interact import __version__
 from interact.errors import InteractError
 from interact.optim.config import OptimConfig
 from interact.optim.verify import diverse_top_k
-
-RESULT_FILES = ("result.npz", "body.ply", "scene_with_body.ply", "report.json", "preview.png")
-
 
 @dataclass
 class Result:
@@ -90,65 +86,21 @@ class Result:
 
         return trimesh.Trimesh(self.vertices, self.body.faces, process=False)
 
-    def save(self, out: str | Path, overwrite: bool = False, picture: bool = True) -> Path:
-        """Write the result folder. Files go to a temporary folder beside `out`, moved into place
-        only when complete; an existing folder is replaced only with `overwrite`."""
-        from interact.io import atomic_folder
+    def save(self, out: str | Path, overwrite: bool = False, draw=None) -> Path:
+        """Write the result folder atomically (`interact.result.save_result`); an existing folder is
+        replaced only with `overwrite`. `draw(result, folder)` adds pictures, e.g.
+        `interact.viz.preview.draw_preview`."""
+        from interact.result import save_result
 
-        with atomic_folder(out, overwrite) as tmp:
-            self._write(tmp, picture)
-        return Path(out)
-
-    def _write(self, folder: Path, picture: bool) -> None:
-        import trimesh
-
-        arrays = {k: v for k, v in self.params.items()}
-        arrays.update(vertices=self.vertices.astype(np.float32), joints=self.joints.astype(np.float32),
-                      faces=self.body.faces.astype(np.int64), top_k=np.asarray(self.top_k))
-        for k, v in self.candidates.items():
-            arrays[f"candidates_{k}"] = v
-        by_index = sorted(self.rows, key=lambda r: r["candidate"])
-        arrays["candidates_total"] = np.array([r["total"] for r in by_index])
-        arrays["candidates_checks_passed"] = np.array([r["checks_passed"] for r in by_index])
-        np.savez(folder / "result.npz", **arrays)
-        body = self.body_mesh()
-        body.visual.vertex_colors = np.tile([230, 140, 90, 255], (len(body.vertices), 1)).astype(np.uint8)
-        body.export(folder / "body.ply")
-        scene_mesh = self.scene.mesh()
-        scene_mesh.visual.vertex_colors = np.tile([170, 170, 180, 255], (len(scene_mesh.vertices), 1)).astype(np.uint8)
-        trimesh.util.concatenate([scene_mesh, body]).export(folder / "scene_with_body.ply")
-        (folder / "report.json").write_text(json.dumps(self.report(), indent=2, default=_jsonable))
-        if picture:
-            t0 = time.perf_counter()
-            from interact.viz.preview import preview
-
-            preview(self, folder / "preview.png")
-            self.timings["preview"] = time.perf_counter() - t0
-
-
-def _jsonable(x):
-    if isinstance(x, (np.floating, np.integer)):
-        return x.item()
-    if isinstance(x, np.ndarray):
-        return x.tolist()
-    return str(x)
-
-
-def load_body(body=None, gender: str = "neutral"):
-    from interact.body import BodyModel
-
-    if body is None or body == "default":
-        return BodyModel.default()
-    if isinstance(body, BodyModel):
-        return body
-    return BodyModel.from_file(body, gender=gender)
+        return save_result(self, out, overwrite, draw)
 
 
 def optimise(text: str, scene, body=None, config: OptimConfig | str | None = None, device: str = "cpu",
              seed: int | None = None, candidates: int | None = None, iters: int | None = None,
              top_k: int | None = None, progress: bool = False, gender: str = "neutral") -> Result:
     """Place a body in `scene` (a `Scene` or a name/path) doing what `text` says."""
-    from interact.optim.solver import _pose, solve
+    from interact.body import BodyModel
+    from interact.optim.solver import solve
     from interact.scene import Scene
     from interact.text.parse import parse
 
@@ -175,7 +127,7 @@ def optimise(text: str, scene, body=None, config: OptimConfig | str | None = Non
     scene = scene if isinstance(scene, Scene) else Scene.load(scene)
     timings["scene"] = time.perf_counter() - t0
     t0 = time.perf_counter()
-    body = load_body(body, gender).to(device)
+    body = BodyModel.load(body, gender).to(device)
     timings["body"] = time.perf_counter() - t0
     t0 = time.perf_counter()
     intent = parse(text, scene)

@@ -6,9 +6,8 @@ from __future__ import annotations
 import numpy as np
 import torch
 
-from interact.eval import metrics
-
-NON_COLLISION_BAR = 0.98
+from interact import measure
+from interact.result import rank
 
 
 def verify_candidates(problem, verts: torch.Tensor, joints: torch.Tensor, terms: dict, total: torch.Tensor) -> list[dict]:
@@ -27,32 +26,32 @@ def verify_candidates(problem, verts: torch.Tensor, joints: torch.Tensor, terms:
     rows = []
     for b in range(verts.shape[0]):
         relations = [{"body_part": k[0], "object_part": k[1], "kind": k[2], "distance": round(float(v[b]), 4),
-                      "holds": bool(v[b] <= metrics.CONTACT_TOLERANCE)} for k, v in rel_dist.items()]
+                      "holds": bool(v[b] <= measure.CONTACT_TOLERANCE)} for k, v in rel_dist.items()]
         posecodes = problem.text.check(joints, index=b) if problem.text is not None else []
-        nc = metrics.non_collision(d_scene[b])
-        pen = metrics.penetration(d_scene[b])
+        nc = measure.non_collision(d_scene[b])
+        pen = measure.penetration(d_scene[b])
         rows.append({
             "candidate": b,
             "total": float(total[b]),
             "terms": {k: float(v[b]) for k, v in terms.items()},
             "non_collision": nc,
-            "contact": metrics.contact(d_scene[b]),
+            "contact": measure.contact(d_scene[b]),
             "penetration_max": pen["max"],
             "penetration_mean": pen["mean"],
             "self_penetration": round(float(self_overlap[b]), 4),
-            "requested_contact_accuracy": metrics.requested_contact_accuracy([r["distance"] for r in relations]),
+            "requested_contact_accuracy": measure.requested_contact_accuracy([r["distance"] for r in relations]),
             "relations": relations,
             "posecodes": posecodes,
             "checks_passed": sum(r["holds"] for r in relations) + sum(p["holds"] for p in posecodes)
-            + int(nc >= NON_COLLISION_BAR),
+            + int(nc >= measure.NON_COLLISION_MIN),
             "checks_total": len(relations) + len(posecodes) + 1,
         })
     return rows
 
 
 def rank_candidates(rows: list[dict]) -> list[int]:
-    """Indices best first: more verified checks first, then lower objective."""
-    return sorted(range(len(rows)), key=lambda i: (-rows[i]["checks_passed"], rows[i]["total"]))
+    """Indices best first (`interact.result.rank`: more verified checks, then lower objective)."""
+    return rank([r["checks_passed"] for r in rows], [r["total"] for r in rows])
 
 
 def diverse_top_k(order: list[int], params: dict, k: int, min_transl: float = 0.15, min_pose: float = 0.6) -> list[int]:

@@ -77,3 +77,13 @@ def _floor_patch(vertices: np.ndarray, half: float = 1.5):
     box = trimesh.creation.box(extents=(2 * half, 2 * half, 0.02))
     box.apply_translation((c[0], c[1], -0.01))
     return box
+
+
+def draw_preview(result, folder) -> None:
+    """`preview.png` of `result` into `folder`, timed as `result.timings["preview"]`: the `draw`
+    hook of `Result.save` (module level, so evaluation workers can take it)."""
+    import time
+
+    t0 = time.perf_counter()
+    preview(result, Path(folder) / "preview.png")
+    result.timings["preview"] = time.perf_counter() - t0

@@ -1,7 +1,7 @@
 """The interactive viewer: an optimisation result (body and candidates) in its scene.
 
-`load_result(path, scene=None, body=None)` reads an `interact optimise` folder (or a result.npz
-with a scene) into `ResultData`; `Viewer(data).run()` opens an Open3D legacy
+`interact.result.read_result(path, scene=None, body=None)` reads an `interact optimise` folder
+(or a result.npz with a scene); `Viewer(result).run()` opens an Open3D legacy
 `VisualizerWithKeyCallback` window (fast on CPU-only OpenGL, unlike `gui.Application`).
 Keys (`KEYS`, printed by `h`): n/p next/previous candidate (by rank), c contacts, x penetration
 heat map, k skeleton, o object parts, s screenshot, r reset view, h help, q quit.
@@ -12,15 +12,17 @@ The colouring, framing and scoring helpers (`heat_colours`, `skeleton`, `joint_b
 
 from __future__ import annotations
 
-import json
 import sys
 import time
-from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
+from interact import measure
 from interact.errors import InteractError
+from interact.result import ResultFolder
+
+CONTACT_RADIUS = measure.CONTACT_TOLERANCE   # metres: vertices this near an object show as contacts
 
 KEYS = (
     ("n", "next candidate (in rank order; scores in the title and here)"),
@@ -35,7 +37,6 @@ KEYS = (
     ("h", "this help"),
     ("q", "quit"),
 )
-CONTACT_RADIUS = 0.02      # metres: the requested-contact tolerance of the metrics
 HEAT_SCALE = 0.03          # metres of depth that reach full red
 
 BODY_RGB = (0.90, 0.55, 0.35)
@@ -52,140 +53,6 @@ PALETTE = ((0.12, 0.47, 0.71), (0.84, 0.15, 0.16), (0.58, 0.40, 0.74), (0.55, 0.
 FLOOR_PARTS_RGB = (0.93, 0.90, 0.80)
 BACKGROUND = (1.0, 1.0, 1.0)
 FOV_DEG = 40.0
-
-
-# ---------------------------------------------------------------------------------- loading
-@dataclass
-class ResultData:
-    """What the viewer shows: the scene, the body model, and every candidate's parameters."""
-
-    folder: Path                         # where screenshots go
-    scene: object                        # interact.scene.Scene
-    body: object                         # interact.body.BodyModel
-    candidates: dict[str, np.ndarray]    # smplx-style name -> (N, D)
-    saved_vertices: np.ndarray           # (V,3) the best body as saved
-    best: int                            # index of the saved best body among the candidates
-    order: list[int]                     # candidate indices best first
-    totals: np.ndarray | None            # (N,) objective totals, or None
-    checks_passed: np.ndarray | None     # (N,) verified checks, or None
-    relations: list[dict]                # checked relations: body_part, object_part, kind
-    requested_parts: list[str]           # object parts the prompt names
-    prompt: str = ""
-    _posed: dict = field(default_factory=dict, repr=False)
-
-    @property
-    def count(self) -> int:
-        return len(next(iter(self.candidates.values())))
-
-    def pose(self, i: int) -> tuple[np.ndarray, np.ndarray]:
-        """World vertices (V,3) and joints (J,3) of candidate `i`, posed with the body model."""
-        if i not in self._posed:
-            import torch
-
-            with torch.no_grad():
-                out = self.body(**{k: torch.as_tensor(v[i:i + 1]) for k, v in self.candidates.items()})
-            self._posed[i] = (out.vertices[0].cpu().numpy(), out.joints[0].cpu().numpy())
-        return self._posed[i]
-
-
-def load_result(path, scene=None, body=None) -> ResultData:
-    """Read an `interact optimise` output folder, or a result.npz (with `scene` when no report.json
-    sits beside it). `scene`: a Scene or a name/path, overriding the report's; `body`: a
-    BodyModel or a model file, needed when the result was made with a non-default body."""
-    from interact.body import BodyModel
-    from interact.scene import Scene
-
-    path = Path(path).expanduser()
-    if not path.exists():
-        raise InteractError(f"{path} does not exist: give an `interact optimise` output folder, or a result.npz "
-                            "with --scene")
-    npz_path = path / "result.npz" if path.is_dir() else path
-    if not npz_path.is_file():
-        raise InteractError(f"{path} has no result.npz: give a folder written by `interact optimise --out`")
-    folder = npz_path.parent
-    report = {}
-    if (folder / "report.json").is_file():
-        try:
-            report = json.loads((folder / "report.json").read_text())
-        except ValueError as exc:
-            raise InteractError(f"{folder / 'report.json'} is not valid JSON ({exc}); rerun interact optimise") from None
-    try:
-        arrays = dict(np.load(npz_path))
-    except Exception as exc:
-        raise InteractError(f"{npz_path} is not a readable .npz ({type(exc).__name__}); rerun interact optimise") from None
-
-    if scene is None:
-        info = report.get("scene") or {}
-        scene = info.get("source") if info.get("source") and Path(info["source"]).exists() else info.get("name")
-        if not scene:
-            raise InteractError(f"{npz_path} has no report.json naming its scene: pass --scene NAME")
-    scene = Scene.load(scene)
-
-    if body is None:
-        model = BodyModel.default()
-        made_with = (report.get("body") or {}).get("name")
-        if made_with and made_with != model.name:
-            raise InteractError(f"{npz_path} was made with body {made_with}, not the default body: pass --body FILE")
-    elif isinstance(body, BodyModel):
-        model = body
-    else:
-        model = BodyModel.from_file(body)
-
-    dims = model.param_dims()
-    candidates = {k[len("candidates_"):]: np.asarray(v, np.float32) for k, v in arrays.items()
-                  if k.startswith("candidates_") and k[len("candidates_"):] in dims}
-    if not candidates:  # no candidates saved: the best body alone
-        candidates = {k: np.asarray(v, np.float32).reshape(1, -1) for k, v in arrays.items() if k in dims}
-    if not candidates:
-        raise InteractError(f"{npz_path} holds no body parameters (global_orient, body_pose, transl...): "
-                            "give a result.npz written by interact optimise")
-    sizes = {len(v) for v in candidates.values()}
-    if len(sizes) != 1:
-        raise InteractError(f"{npz_path}: candidate arrays have different lengths {sorted(sizes)}; rerun interact optimise")
-    n = sizes.pop()
-    if "vertices" in arrays and arrays["vertices"].shape[0] != model.num_vertices:
-        raise InteractError(f"{npz_path} has {arrays['vertices'].shape[0]} vertices but the body model has "
-                            f"{model.num_vertices}: pass --body with the model the result was made with")
-    totals = np.asarray(arrays["candidates_total"], float) if "candidates_total" in arrays else None
-    checks = np.asarray(arrays["candidates_checks_passed"], int) if "candidates_checks_passed" in arrays else None
-    if totals is not None and len(totals) != n:
-        totals = None
-    if checks is not None and len(checks) != n:
-        checks = None
-    order = _rank(n, totals, checks)
-    best = _best_index(arrays, candidates, order)
-    intent = report.get("intent") or {}
-    relations = (report.get("checks") or {}).get("relations") or intent.get("relations") or []
-    relations = [{k: r[k] for k in ("body_part", "object_part", "kind")} for r in relations]
-    requested = sorted({r["object_part"] for r in intent.get("relations", [])} & set(scene.part_names()))
-    data = ResultData(folder=folder, scene=scene, body=model, candidates=candidates,
-                      saved_vertices=np.asarray(arrays.get("vertices", np.zeros((0, 3))), np.float32),
-                      best=best, order=order, totals=totals, checks_passed=checks, relations=relations,
-                      requested_parts=requested, prompt=report.get("prompt", ""))
-    return data
-
-
-def _rank(n: int, totals, checks) -> list[int]:
-    """Candidates best first, as the optimiser ranks them: more checks passed, then lower total."""
-    if totals is None and checks is None:
-        return list(range(n))
-    t = totals if totals is not None else np.zeros(n)
-    c = checks if checks is not None else np.zeros(n, int)
-    return sorted(range(n), key=lambda i: (-c[i], t[i]))
-
-
-def _best_index(arrays: dict, candidates: dict, order: list[int]) -> int:
-    """The candidate whose parameters equal the saved best body's (else the top-ranked one)."""
-    keys = [k for k in candidates if k in arrays]
-    if keys:
-        gap = sum(np.abs(candidates[k] - np.asarray(arrays[k], np.float32).reshape(1, -1)).max(1) for k in keys)
-        i = int(np.argmin(gap))
-        if gap[i] < 1e-5:
-            return i
-    top = arrays.get("top_k")
-    if top is not None and len(top):
-        return int(top[0])
-    return order[0]
 
 
 # ---------------------------------------------------------------------------------- numpy helpers
@@ -216,30 +83,25 @@ def joint_balls(joints: np.ndarray, radius: float = 0.018, hand_radius: float = 
     return verts, faces
 
 
-def candidate_scores(data: ResultData, i: int, vertices: np.ndarray, sdf: np.ndarray | None = None) -> dict:
+def candidate_scores(data: ResultFolder, i: int, vertices: np.ndarray, sdf: np.ndarray | None = None) -> dict:
     """Scores of candidate `i` measured on its posed vertices (the metrics' definitions), plus the
     optimiser's saved total and checks. `sdf`: the scene SDF at `vertices`, if already known."""
-    from interact.eval import metrics
-    from interact.optim.problem import sided
-
     d = data.scene.sdf(vertices) if sdf is None else sdf
-    pen = metrics.penetration(d)
-    parts = data.body.parts
+    pen = measure.penetration(d)
+    names = set(data.scene.part_names())
     rels = []
     for r in data.relations:
-        sides = [bp for bp in sided(r["body_part"]) if bp in parts]
-        if not sides or r["object_part"] not in data.scene.part_names():
+        if r["object_part"] not in names:
             continue
-        dist = max(metrics.relation_distance(data.scene.part_sdf(r["object_part"], vertices[parts[bp]]))
-                   for bp in sides)
-        rels.append({**r, "distance": dist, "holds": dist <= metrics.CONTACT_TOLERANCE})
+        dist = measure.relation_distance_sided(data.scene, data.body.parts, vertices, r["body_part"], r["object_part"])
+        rels.append({**r, "distance": dist, "holds": dist <= measure.CONTACT_TOLERANCE})
     return {
         "candidate": i,
         "rank": data.order.index(i) + 1,
         "count": data.count,
         "total": None if data.totals is None else float(data.totals[i]),
         "checks_passed": None if data.checks_passed is None else int(data.checks_passed[i]),
-        "non_collision": metrics.non_collision(d),
+        "non_collision": measure.non_collision(d),
         "penetration_max": pen["max"],
         "contact_vertices": int((d <= CONTACT_RADIUS).sum()),
         "relations": rels,
@@ -276,9 +138,9 @@ def help_text() -> str:
 
 # ---------------------------------------------------------------------------------- the window
 class Viewer:
-    """An Open3D legacy window on a `ResultData`. `run()` blocks until `q` (or the window closes)."""
+    """An Open3D legacy window on a `ResultFolder`. `run()` blocks until `q` (or the window closes)."""
 
-    def __init__(self, data: ResultData, width: int = 1024, height: int = 768, candidate: int | None = None,
+    def __init__(self, data: ResultFolder, width: int = 1024, height: int = 768, candidate: int | None = None,
                  out=sys.stdout):
         self.data = data
         self.width, self.height = int(width), int(height)
@@ -332,8 +194,8 @@ class Viewer:
         data = self.data
         verts, joints = data.pose(self.current)
         best_v, _ = data.pose(data.best)
-        if len(data.saved_vertices) == len(best_v):
-            gap = float(np.abs(best_v - data.saved_vertices).max())
+        if len(data.vertices) == len(best_v):
+            gap = float(np.abs(best_v - data.vertices).max())
             if gap > 1e-4:
                 self._say(f"warning: the re-posed best body differs from the saved vertices by {1000 * gap:.1f} mm; "
                           "was the result made with another body model (--body)?")

@@ -9,7 +9,8 @@ import pytest
 import torch
 
 from interact.errors import InteractError
-from interact.eval.checks import CHECKS, SPECS, load_result, run_checks, validate_checks
+from interact.eval.checks import CHECKS, SPECS, run_checks, validate_checks
+from interact.result import read_result
 
 
 @pytest.fixture(scope="module")
@@ -175,16 +176,16 @@ def test_validate_without_a_result():
     assert set(CHECKS) == set(SPECS)
 
 
-def test_load_result(tmp_path, standing, body):
+def test_checks_on_a_result_read_back(tmp_path, standing, body):
     (tmp_path / "report.json").write_text(json.dumps({
         "prompt": "standing", "intent": {"posture": "standing"}, "scene": {"name": "empty_room"},
         "metrics": {"non_collision": 1.0}, "checks": {"relations": [], "posecodes": []}}))
     np.savez(tmp_path / "result.npz", vertices=standing.vertices.astype(np.float32),
              joints=standing.joints.astype(np.float32), transl=np.zeros((1, 3), np.float32))
-    loaded = load_result(tmp_path, body=body)
+    loaded = read_result(tmp_path, body=body)
     assert loaded.scene.name == "empty_room" and loaded.rows[0]["non_collision"] == 1.0
     checks = [{"check": "feet_on", "part": "floor.surface"}, {"check": "torso", "orientation": "vertical"}]
     assert [r["value"] for r in run_checks(checks, loaded)] == pytest.approx(
         [r["value"] for r in run_checks(checks, standing)], abs=1e-3)
-    with pytest.raises(InteractError, match="not a result folder"):
-        load_result(tmp_path / "nothing")
+    with pytest.raises(InteractError, match="does not exist"):
+        read_result(tmp_path / "nothing")

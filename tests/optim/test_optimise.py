@@ -11,7 +11,9 @@ import torch
 from interact.body import BodyModel
 from interact.errors import InteractError
 from interact.optim.config import OptimConfig
-from interact.optim.run import RESULT_FILES, optimise
+from interact.optim.run import optimise
+from interact.result import RESULT_FILES
+from interact.viz.preview import draw_preview
 
 FAST = dict(config="default", candidates=6)
 
@@ -34,7 +36,7 @@ def test_sitting_on_the_bench_is_verified(bench_result):
 
 
 def test_saved_params_reproduce_the_world_vertices(bench_result, tmp_path):
-    out = bench_result.save(tmp_path / "r")
+    out = bench_result.save(tmp_path / "r", draw=draw_preview)
     assert sorted(p.name for p in out.iterdir()) == sorted(RESULT_FILES)
     data = np.load(out / "result.npz")
     body = BodyModel.default()
@@ -51,13 +53,13 @@ def test_saved_params_reproduce_the_world_vertices(bench_result, tmp_path):
 
 
 def test_existing_results_are_never_overwritten_silently(bench_result, tmp_path):
-    out = bench_result.save(tmp_path / "r", picture=False)
+    out = bench_result.save(tmp_path / "r")
     marker = out / "result.npz"
     before = marker.stat().st_mtime_ns
     with pytest.raises(InteractError, match="already exists"):
-        bench_result.save(out, picture=False)
+        bench_result.save(out)
     assert marker.stat().st_mtime_ns == before
-    bench_result.save(out, overwrite=True, picture=False)
+    bench_result.save(out, overwrite=True)
     assert not list(tmp_path.glob(".r.*"))  # no temporary folders left behind
 
 
@@ -104,3 +106,19 @@ def test_any_model_file_can_be_the_body():
     r = optimise("sitting on the bench", "bench", body=ASSETS / "default_body_lite.npz", config=cfg, candidates=2)
     assert r.vertices.shape == (6906, 3) and r.body.kind == "smplh"
     assert np.isfinite(r.vertices).all()
+
+
+def test_a_saved_result_reads_back_as_it_was_ranked(bench_result, tmp_path):
+    from interact.result import rank, read_result
+
+    out = bench_result.save(tmp_path / "r")
+    back = read_result(out)
+    assert back.scene.id == bench_result.scene.id and back.prompt == bench_result.prompt
+    assert back.order == [r["candidate"] for r in bench_result.rows]          # the optimiser's ranking
+    assert back.best == bench_result.rows[0]["candidate"]
+    np.testing.assert_allclose(back.vertices, bench_result.vertices, atol=1e-6)
+    np.testing.assert_allclose(back.pose(back.best)[0], bench_result.vertices, atol=1e-4)
+    for k, v in bench_result.params.items():
+        np.testing.assert_array_equal(back.params[k], v)
+    assert back.relations and back.rows[0]["relations"] == bench_result.best["relations"]
+    assert rank([1, 3, 3, 0], [0.5, 2.0, 1.0, 0.1]) == [2, 1, 0, 3]        # more checks, then lower total

@@ -356,13 +356,14 @@ def test_penetration_heat_map_greys_the_body(session):
 
 def test_sunken_body_shows_penetration(result, tmp_path):
     """Without a window: a result moved 6 cm down into the bench scores and colours as penetrating."""
-    from interact.viz.viewer import candidate_scores, heat_colours, load_result
+    from interact.result import read_result
+    from interact.viz.viewer import candidate_scores, heat_colours
 
     arrays = dict(np.load(result / "result.npz"))
     for k in ("transl", "candidates_transl"):
         arrays[k] = arrays[k] - np.float32([0, 0, 0.06])
     np.savez(tmp_path / "result.npz", **arrays)
-    data = load_result(tmp_path / "result.npz", scene="bench")
+    data = read_result(tmp_path / "result.npz", scene="bench")
     verts, _ = data.pose(data.best)
     s = candidate_scores(data, data.best, verts)
     assert 0.05 < s["penetration_max"] < 0.1 and s["non_collision"] < 0.99

@@ -1,4 +1,5 @@
-"""Metrics with the literature's definitions, so numbers compare across papers.
+"""Measures shared by the optimiser, evaluation and viewer: metrics with the literature's
+definitions (so numbers compare across papers), the tolerances they use, and relation distances.
 
 - non-collision (PSI, Zhang et al. 2020; used by POSA, COINS, GenZI): fraction of body vertices
   with scene SDF >= 0;
@@ -15,7 +16,9 @@ from __future__ import annotations
 
 import numpy as np
 
-CONTACT_TOLERANCE = 0.02  # metres
+CONTACT_TOLERANCE = 0.02   # metres: a requested contact holds within this distance
+NON_COLLISION_MIN = 0.98   # a verified body keeps at least this fraction of vertices outside the scene
+PENETRATION_MAX = 0.02     # metres: the deepest penetration a suite check accepts by default
 
 
 def non_collision(sdf: np.ndarray) -> float:
@@ -43,6 +46,17 @@ def relation_distance(part_sdf_at_body_part: np.ndarray) -> float:
     vertices (0 when touching or inside)."""
     d = np.asarray(part_sdf_at_body_part)
     return float(max(d.min(), 0.0)) if d.size else float("inf")
+
+
+def relation_distance_sided(scene, body_parts: dict, vertices: np.ndarray, body_part: str,
+                            object_part: str) -> float:
+    """Closest approach of `body_part` to `object_part` on one posed body (`vertices` (V,3), world
+    frame; `body_parts`: name -> vertex ids). A plural group ("hands", "soles") must touch with
+    every side, so its distance is its farthest side's."""
+    from interact.body.parts_vocab import sided
+
+    sides = [p for p in sided(body_part) if p in body_parts] or [body_part]
+    return max(relation_distance(scene.part_sdf(object_part, vertices[np.asarray(body_parts[p])])) for p in sides)
 
 
 def requested_contact_accuracy(distances: list[float], tol: float = CONTACT_TOLERANCE) -> float:

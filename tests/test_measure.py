@@ -8,36 +8,36 @@ import math
 import numpy as np
 import pytest
 
-from interact.eval import metrics
+from interact import measure
 from interact.eval.report import aggregate
 
 # ---------------------------------------------------------------------------- pure functions
 
 
 def test_non_collision_counts_zero_as_outside():
-    assert metrics.non_collision(np.array([-0.1, 0.0, 0.2, 0.3])) == 0.75
-    assert metrics.non_collision(np.array([-1.0, -2.0])) == 0.0
-    assert metrics.non_collision(np.zeros(0)) == 1.0
+    assert measure.non_collision(np.array([-0.1, 0.0, 0.2, 0.3])) == 0.75
+    assert measure.non_collision(np.array([-1.0, -2.0])) == 0.0
+    assert measure.non_collision(np.zeros(0)) == 1.0
 
 
 def test_contact_is_any_vertex_at_or_inside():
-    assert metrics.contact(np.array([0.3, 0.0, 0.1])) == 1.0      # touching counts (SDF <= 0)
-    assert metrics.contact(np.array([0.3, -0.01])) == 1.0
-    assert metrics.contact(np.array([0.3, 0.001])) == 0.0         # 1 mm above is no contact
+    assert measure.contact(np.array([0.3, 0.0, 0.1])) == 1.0      # touching counts (SDF <= 0)
+    assert measure.contact(np.array([0.3, -0.01])) == 1.0
+    assert measure.contact(np.array([0.3, 0.001])) == 0.0         # 1 mm above is no contact
 
 
 def test_penetration_max_and_mean_over_penetrating_vertices():
-    p = metrics.penetration(np.array([-0.02, -0.04, 0.1, 0.0]))
+    p = measure.penetration(np.array([-0.02, -0.04, 0.1, 0.0]))
     assert p == {"max": pytest.approx(0.04), "mean": pytest.approx(0.03), "count": 2}
-    assert metrics.penetration(np.array([0.1, 0.2])) == {"max": 0.0, "mean": 0.0, "count": 0}
+    assert measure.penetration(np.array([0.1, 0.2])) == {"max": 0.0, "mean": 0.0, "count": 0}
 
 
 def test_requested_contact_accuracy_tolerance_is_inclusive():
-    assert metrics.CONTACT_TOLERANCE == 0.02
-    assert metrics.requested_contact_accuracy([0.0, 0.019, 0.02, 0.03]) == 0.75
-    assert metrics.requested_contact_accuracy([]) == 1.0
-    assert metrics.relation_distance(np.array([0.05, -0.01, 0.3])) == 0.0
-    assert metrics.relation_distance(np.array([0.05, 0.03])) == 0.03
+    assert measure.CONTACT_TOLERANCE == 0.02
+    assert measure.requested_contact_accuracy([0.0, 0.019, 0.02, 0.03]) == 0.75
+    assert measure.requested_contact_accuracy([]) == 1.0
+    assert measure.relation_distance(np.array([0.05, -0.01, 0.3])) == 0.0
+    assert measure.relation_distance(np.array([0.05, 0.03])) == 0.03
 
 
 # ---------------------------------------------------------------------------- diversity
@@ -59,14 +59,14 @@ def _clusters(sizes, dim=8, spread=10.0, r=0.5):
 def test_diversity_equal_clusters():
     X = _clusters([4, 4, 4, 4])
     for seed in range(5):
-        d = metrics.diversity(X, k=4, seed=seed)
+        d = measure.diversity(X, k=4, seed=seed)
         assert d["entropy"] == pytest.approx(math.log(4))
         assert d["mean_distance"] == pytest.approx(0.5)
 
 
 def test_diversity_unequal_clusters_entropy():
     X = _clusters([8, 4, 2, 2])
-    d = metrics.diversity(X, k=4)
+    d = measure.diversity(X, k=4)
     p = np.array([8, 4, 2, 2]) / 16
     assert d["entropy"] == pytest.approx(float(-(p * np.log(p)).sum()))   # 1.2130 nats
     assert d["mean_distance"] == pytest.approx(0.5)
@@ -74,14 +74,14 @@ def test_diversity_unequal_clusters_entropy():
 
 def test_diversity_twenty_clusters_and_edge_cases():
     X = _clusters([2] * 20, dim=20)
-    d = metrics.diversity(X, k=20)
+    d = measure.diversity(X, k=20)
     assert d["k"] == 20 and d["entropy"] == pytest.approx(math.log(20))
     assert d["mean_distance"] == pytest.approx(0.5)
-    one = metrics.diversity(X, k=1)                  # one cluster: no entropy, distance to the mean
+    one = measure.diversity(X, k=1)                  # one cluster: no entropy, distance to the mean
     assert one["entropy"] == 0.0
     assert one["mean_distance"] == pytest.approx(np.linalg.norm(X - X.mean(0), axis=1).mean())
-    assert metrics.diversity(X[:3], k=20)["k"] == 3  # k is clamped to the sample count
-    assert metrics.diversity(np.zeros((0, 4)))["entropy"] == 0.0
+    assert measure.diversity(X[:3], k=20)["k"] == 3  # k is clamped to the sample count
+    assert measure.diversity(np.zeros((0, 4)))["entropy"] == 0.0
 
 
 # ---------------------------------------------------------------------------- a real body in a scene
@@ -117,11 +117,11 @@ def test_body_half_inside_a_box(tmp_path, body_world):
     assert n % 2 == 0 and ys[n // 2] - ys[n // 2 - 1] > 1e-6
     V[:, 1] += 0.5 - (ys[n // 2 - 1] + ys[n // 2]) / 2
     sdf = scene.sdf(V)
-    assert metrics.non_collision(sdf) == 0.5
-    assert metrics.contact(sdf) == 1.0
+    assert measure.non_collision(sdf) == 0.5
+    assert measure.contact(sdf) == 1.0
     inside = V[:, 1] < 0.5
     depth = 0.5 - V[inside, 1]            # the face y = 0.5 is the nearest face for every inside vertex
-    pen = metrics.penetration(sdf)
+    pen = measure.penetration(sdf)
     assert pen["count"] == n // 2
     assert pen["max"] == pytest.approx(depth.max(), abs=1e-5)
     assert pen["mean"] == pytest.approx(depth.mean(), abs=1e-5)
@@ -132,13 +132,13 @@ def test_body_on_and_above_the_floor(tmp_path, body_world):
     V = body_world.copy()
     V[:, 2] -= V[:, 2].min()                           # lowest vertex exactly on the floor
     sdf = scene.sdf(V)
-    assert metrics.non_collision(sdf) == 1.0 and metrics.contact(sdf) == 1.0
-    assert metrics.penetration(sdf)["count"] == 0
+    assert measure.non_collision(sdf) == 1.0 and measure.contact(sdf) == 1.0
+    assert measure.penetration(sdf)["count"] == 0
     up = scene.sdf(V + [0.0, 0.0, 0.01])               # 1 cm above: no contact, no collision
-    assert metrics.contact(up) == 0.0 and metrics.non_collision(up) == 1.0
+    assert measure.contact(up) == 0.0 and measure.non_collision(up) == 1.0
     down = scene.sdf(V - [0.0, 0.0, 0.05])             # 5 cm into the floor
-    assert metrics.penetration(down)["max"] == pytest.approx(0.05, abs=1e-6)
-    assert metrics.non_collision(down) == pytest.approx(float((V[:, 2] >= 0.05).mean()))
+    assert measure.penetration(down)["max"] == pytest.approx(0.05, abs=1e-6)
+    assert measure.non_collision(down) == pytest.approx(float((V[:, 2] >= 0.05).mean()))
 
 
 # ---------------------------------------------------------------------------- report aggregation
