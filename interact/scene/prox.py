@@ -10,7 +10,6 @@ and `voxel_size`; they are read if present and written for compatibility.
 from __future__ import annotations
 
 import json
-import warnings
 from pathlib import Path
 
 import numpy as np
@@ -89,10 +88,9 @@ def export_prox(scene, out, dim: int = 128, margin: float = 0.1) -> tuple[Path, 
     return save_prox_sdf(VoxelGrid(values, lo, (hi - lo) / (dim - 1)), out)
 
 
-def scene_from_prox(path):
-    """A scene whose SDF is a PROX grid; the PROX mesh (NAME.ply beside it or in ../scenes/) is
-    its object when found. No extra floor: PROX scenes carry their own."""
-    from interact.scene.scene import Scene
+def prox_spec(path):
+    """(spec, grid file) of a scene whose SDF is a PROX grid; the PROX mesh (NAME.ply beside it or in
+    ../scenes/) is its object when found. No extra floor: PROX scenes carry their own."""
     from interact.scene.spec import LDict
 
     npy, js, name = prox_paths(path)
@@ -101,12 +99,9 @@ def scene_from_prox(path):
     for cand in (js.parent / f"{name}.ply", js.parent.parent / "scenes" / f"{name}.ply",
                  js.parent / f"{name}.obj"):
         if cand.exists():
-            objects.append(LDict(name=_safe(name), mesh=str(cand.resolve()), up="z"))
+            objects.append(LDict(name=_safe(name), mesh=str(cand.resolve()), up="z", scale=1.0))
             break
-    spec = LDict(name=name, floor=False, objects=objects, sdf=str(grid_src.resolve()))
-    with warnings.catch_warnings():   # an open scan mesh is fine here: the PROX grid is the SDF
-        warnings.simplefilter("ignore")
-        return Scene.from_spec(spec, grid_src)
+    return LDict(name=name, floor=False, objects=objects, sdf=str(grid_src.resolve())), grid_src
 
 
 def _safe(name: str) -> str:

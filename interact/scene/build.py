@@ -1,0 +1,306 @@
+"""Scene specs into placed objects: built-in types, user meshes (with their parts, placement and
+discovered affordances), declared affordances and the floor."""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import trimesh
+
+from interact.errors import InteractError
+from interact.scene.affordance import CONTACT_KINDS, POSTURES, Affordance, Contact
+from interact.scene.meshes import check_mesh_path, default_up, gltf_nodes, load_mesh, node_mesh, to_solids, up_rotation
+from interact.scene.sdf import DEFAULT_VOXEL, Solid
+from interact.scene.spec import LDict, line_of, where
+
+NAME_RE = re.compile(r"^[A-Za-z_][A-Za-z0-9_\-]*$")
+OBJECT_KEYS = {"name", "type", "mesh", "position", "yaw", "params", "scale", "up", "front", "parts",
+               "affordances", "sdf_voxel"}
+
+
+def rot_z(yaw_deg: float) -> np.ndarray:
+    a = np.radians(yaw_deg)
+    c, s = np.cos(a), np.sin(a)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+@dataclass
+class SceneObject:
+    """One placed object. Geometry in `parts` is in the world frame; `solids` in the object frame."""
+
+    name: str
+    type: str                                   # a library type, or "mesh" for a user mesh
+    position: np.ndarray                        # (3,) world metres: the object frame's origin
+    yaw: float                                  # degrees about +Z
+    params: dict
+    front: np.ndarray                           # (3,) unit world vector in the XY plane
+    facing: np.ndarray                          # (3,) a user's chest direction in the main affordance
+    parts: dict[str, trimesh.Trimesh]           # full part name "obj.part" -> world-frame mesh
+    normals: dict[str, np.ndarray | None]       # full part name -> preferred contact normal (world)
+    affordances: list[Affordance]               # qualified (contacts name full parts)
+    source: str | None = None                   # mesh file for user meshes
+    analytic: str | None = None                 # "plane" (floor), "box" (wall) or None (grid)
+    solids: dict[str, list[Solid]] = field(default_factory=dict, repr=False)
+    sdf_voxel: float = DEFAULT_VOXEL
+
+    @property
+    def rotation(self) -> np.ndarray:
+        """Object-to-world rotation (3,3)."""
+        return rot_z(self.yaw)
+
+    @property
+    def transform(self) -> np.ndarray:
+        """Object-to-world transform (4,4)."""
+        T = np.eye(4)
+        T[:3, :3], T[:3, 3] = self.rotation, self.position
+        return T
+
+    def part_names(self) -> list[str]:
+        return list(self.parts)
+
+    def mesh(self) -> trimesh.Trimesh:
+        return trimesh.util.concatenate(list(self.parts.values()))
+
+    def all_solids(self) -> list[Solid]:
+        return [s for ss in self.solids.values() for s in ss]
+
+    def local(self, points: np.ndarray) -> np.ndarray:
+        """World points (N,3) in this object's frame."""
+        return (np.asarray(points, float) - self.position) @ self.rotation
+
+
+
+# ---------------------------------------------------------------------- spec -> objects
+def _vec(value, n, path, obj, key, default):
+    if value is None:
+        return np.asarray(default, float)
+    try:
+        v = np.asarray(value, float).reshape(-1)
+    except (TypeError, ValueError):
+        v = np.zeros(0)
+    if key == "position" and v.size == 2:
+        v = np.append(v, 0.0)
+    if v.size != n or not np.all(np.isfinite(v)):
+        raise InteractError(f"{where(path, obj, key)}: `{key}` must be {n} numbers, got {value!r}")
+    return v
+
+
+def build_object(raw, path, base, TYPES, taken, pending=None) -> SceneObject:
+    if not isinstance(raw, dict):
+        raise InteractError(f"{where(path, raw)}: each object is a mapping with `type:` or `mesh:`")
+    pending = [] if pending is None else pending
+    unknown = set(raw) - OBJECT_KEYS
+    if unknown:
+        k = sorted(unknown)[0]
+        raise InteractError(f"{where(path, raw, k)}: unknown object key {k!r} "
+                            f"(known: {', '.join(sorted(OBJECT_KEYS))})")
+    has_type, has_mesh = "type" in raw, "mesh" in raw or "parts" in raw
+    if has_type == has_mesh:
+        what = "`parts:` are for mesh objects; " if has_type and "parts" in raw and "mesh" not in raw else ""
+        raise InteractError(f"{where(path, raw)}: {what}an object needs exactly one of `type:` (built-in) "
+                            "or `mesh:`/`parts:` (files)")
+    position = _vec(raw.get("position"), 3, path, raw, "position", (0, 0, 0))
+    try:
+        yaw = float(raw.get("yaw", 0.0))
+    except (TypeError, ValueError):
+        raise InteractError(f"{where(path, raw, 'yaw')}: `yaw` is a number of degrees, "
+                            f"got {raw.get('yaw')!r}") from None
+    R = rot_z(yaw)
+    voxel = float(raw.get("sdf_voxel", DEFAULT_VOXEL))
+
+    if has_type:
+        tname = str(raw["type"])
+        if tname not in TYPES:
+            raise InteractError(f"{where(path, raw, 'type')}: unknown object type {tname!r} "
+                                f"(known: {', '.join(sorted(TYPES))}; or use `mesh:` for a file)")
+        otype = TYPES[tname]
+        name = _object_name(raw, tname, path, taken)
+        params = raw.get("params") or {}
+        if not isinstance(params, dict):
+            raise InteractError(f"{where(path, raw, 'params')}: `params` must be a mapping")
+        try:
+            parts, params = otype.make(params)
+        except KeyError as exc:
+            raise InteractError(f"{where(path, raw, 'params')}: {tname} has no parameter {exc.args[0]!r} "
+                                f"(parameters: {', '.join(otype.defaults)})") from None
+        except (TypeError, ValueError) as exc:
+            raise InteractError(f"{where(path, raw, 'params')}: bad {tname} parameters ({exc})") from None
+        solids = {f"{name}.{k}": list(Solid(s, True) for s in p.solids) for k, p in parts.items()}
+        local_normals = {f"{name}.{k}": p.normal for k, p in parts.items()}
+        affs = [a.qualified(name) for a in otype.affordances_for(parts)]
+        front_local, facing_local = np.array([0.0, 1.0, 0.0]), np.asarray(otype.facing, float)
+        analytic, source = otype.analytic, None
+    else:
+        tname = "mesh"
+        name = _object_name(raw, Path(str(raw.get("mesh", "mesh"))).stem, path, taken)
+        params = {}
+        solids, local_normals = _mesh_parts(raw, name, path, base)
+        affs = []
+        f = _vec(raw.get("front"), 2, path, raw, "front", (0, 1))
+        if np.linalg.norm(f) < 1e-9:
+            raise InteractError(f"{where(path, raw, 'front')}: `front` must be a non-zero [x, y] vector")
+        front_local = np.array([f[0], f[1], 0.0]) / np.linalg.norm(f)
+        facing_local = front_local.copy()
+        analytic, source = None, str(raw.get("mesh")) if raw.get("mesh") else None
+    affs += _user_affordances(raw, name, path, solids, pending)
+
+    parts_world = {}
+    for k, ss in solids.items():
+        m = trimesh.util.concatenate([s.mesh for s in ss]) if len(ss) > 1 else ss[0].mesh.copy()
+        m.apply_transform(_T(R, position))
+        parts_world[k] = m
+    normals = {k: (None if n is None else R @ (np.asarray(n, float) / np.linalg.norm(n)))
+               for k, n in local_normals.items()}
+    return SceneObject(name=name, type=tname, position=position, yaw=yaw, params=params,
+                       front=np.round(R @ front_local, 12) + 0.0, facing=np.round(R @ facing_local, 12) + 0.0,
+                       parts=parts_world, normals=normals,
+                       affordances=affs, source=source, analytic=analytic, solids=solids, sdf_voxel=voxel)
+
+
+def floor_z(o: SceneObject) -> float:
+    return float(o.params["height"]) + float(o.position[2])
+
+
+def _T(R, t) -> np.ndarray:
+    T = np.eye(4)
+    T[:3, :3], T[:3, 3] = R, t
+    return T
+
+
+def _object_name(raw, default, path, taken) -> str:
+    name = str(raw.get("name") or default)
+    if "name" not in raw:
+        base, i = name, 2
+        while name in taken:
+            name, i = f"{base}_{i}", i + 1
+    if not NAME_RE.match(name):
+        raise InteractError(f"{where(path, raw, 'name')}: object name {name!r} must be letters, digits, _ or - "
+                            "(no dots: part names are object.part)")
+    if name in taken:
+        raise InteractError(f"{where(path, raw, 'name')}: two objects are named {name!r}; names must be unique")
+    return name
+
+
+def _mesh_parts(raw, name, path, base):
+    """Solids and normals of a user mesh object: `mesh:` (part `mesh`) and/or `parts:`."""
+    ctx = where(path, raw, "mesh")
+    scale = float(raw.get("scale", 1.0))
+    main = None
+    if raw.get("mesh"):
+        main = check_mesh_path((base / str(raw["mesh"])).resolve() if not Path(str(raw["mesh"])).is_absolute()
+                               else Path(str(raw["mesh"])), ctx)
+    up = raw.get("up") or (default_up(main) if main else "z")
+    T = np.diag([scale, scale, scale, 1.0]) @ up_rotation(up)
+    meshes, normals, nodes, used = {}, {}, None, set()
+    parts = raw.get("parts") or {}
+    if not isinstance(parts, dict):
+        raise InteractError(f"{where(path, raw, 'parts')}: `parts` maps part names to a mesh file or {{node: NAME}}")
+    for pname, pspec in parts.items():
+        pctx = where(path, parts, pname)
+        if not NAME_RE.match(str(pname)):
+            raise InteractError(f"{pctx}: part name {pname!r} must be letters, digits, _ or -")
+        if isinstance(pspec, str):
+            pspec = {"file": pspec}
+        if not isinstance(pspec, dict) or not ({"file", "node"} & set(pspec)):
+            raise InteractError(f"{pctx}: a part is a mesh file path or a mapping with `file:` or `node:`")
+        if "node" in pspec:
+            if main is None or main.suffix.lower() not in (".glb", ".gltf"):
+                raise InteractError(f"{pctx}: `node:` parts need `mesh:` to be a .glb/.gltf file")
+            nodes = nodes if nodes is not None else gltf_nodes(main, ctx)
+            m, u = node_mesh(nodes, str(pspec["node"]), pctx)
+            used |= u
+        else:
+            f = Path(str(pspec["file"]))
+            m = load_mesh(check_mesh_path(f if f.is_absolute() else (base / f).resolve(), pctx), pctx)
+        meshes[str(pname)] = m
+        normals[f"{name}.{pname}"] = (None if pspec.get("normal") is None
+                                      else _vec(pspec.get("normal"), 3, path, pspec, "normal", (0, 0, 1)))
+    if main is not None:
+        if nodes is not None:   # the file's geometry not claimed by a node part is part `mesh`
+            rest = [v for k, v in nodes.items() if k != "__parents__" and k not in used]
+            if rest:
+                meshes["mesh"] = trimesh.util.concatenate(rest)
+        else:
+            meshes["mesh"] = load_mesh(main, ctx)
+        normals.setdefault(f"{name}.mesh", None)
+    if not meshes:
+        raise InteractError(f"{ctx}: mesh object {name!r} has no geometry (give `mesh:` or `parts:`)")
+    solids = {}
+    for pname, m in meshes.items():
+        m = m.copy()
+        m.apply_transform(T)
+        solids[f"{name}.{pname}"] = to_solids(m, f"{where(path, raw)}: {name}.{pname}")
+    return solids, normals
+
+
+def _user_affordances(raw, name, path, own_parts, pending) -> list[Affordance]:
+    """Affordances declared in the spec; bare part names must be this object's, qualified ones
+    (`other.part`) are checked once all objects exist (appended to `pending`)."""
+    specs = raw.get("affordances") or []
+    if not isinstance(specs, list):
+        raise InteractError(f"{where(path, raw, 'affordances')}: `affordances` must be a list")
+    if specs:
+        from interact.body.parts_vocab import PART_NAMES
+    out = []
+    for a in specs:
+        if not isinstance(a, dict) or "action" not in a or "contacts" not in a:
+            raise InteractError(f"{where(path, a if isinstance(a, dict) else raw)}: an affordance needs "
+                                "`action:` and `contacts:`")
+        action = str(a["action"])
+        posture = a.get("posture")
+        if posture is not None and posture not in POSTURES:
+            raise InteractError(f"{where(path, a, 'posture')}: posture {posture!r} is not one of {', '.join(POSTURES)}")
+        contacts = []
+        for c in a["contacts"] or []:
+            if not isinstance(c, dict) or "body" not in c or "part" not in c:
+                raise InteractError(f"{where(path, c if isinstance(c, dict) else a)}: a contact is "
+                                    "{body: BODY_PART, part: OBJECT_PART, kind: on}")
+            kind, body, part = str(c.get("kind", "on")), str(c["body"]), str(c["part"])
+            if kind not in CONTACT_KINDS:
+                raise InteractError(f"{where(path, c, 'kind')}: contact kind {kind!r} is not one of "
+                                    f"{', '.join(CONTACT_KINDS)}")
+            if body not in PART_NAMES:
+                raise InteractError(f"{where(path, c, 'body')}: unknown body part {body!r} in affordance "
+                                    f"{action!r} of {name} (body parts: {', '.join(PART_NAMES)})")
+            if "." in part:
+                pending.append((part, f"{where(path, c, 'part')}: unknown part {part!r} in affordance {action!r} "
+                                      f"of {name}"))
+            elif f"{name}.{part}" not in own_parts:
+                own = ", ".join(p.split(".", 1)[1] for p in own_parts)
+                raise InteractError(f"{where(path, c, 'part')}: unknown part {part!r} in affordance {action!r} "
+                                    f"of {name} (its parts: {own}; another object's part as object.part)")
+            contacts.append(Contact(body, part, kind))
+        if not contacts:
+            raise InteractError(f"{where(path, a, 'contacts')}: affordance {action!r} has no contacts")
+        phrases = tuple(str(p) for p in (a.get("phrases") or []))
+        out.append(Affordance(name, action, tuple(contacts), posture, phrases).qualified(name))
+    return out
+
+
+def floor_object(floor, objects, path, spec, at_bottom: bool) -> SceneObject:
+    from interact.scene.library import TYPES
+
+    cfg = floor if isinstance(floor, dict) else {}
+    if floor is not True and not isinstance(floor, dict):
+        raise InteractError(f"{where(path, spec, 'floor')}: `floor` is true, false or {{height: H, size: [X, Y]}}")
+    unknown = set(cfg) - {"height", "size"}
+    if unknown:
+        raise InteractError(f"{where(path, spec, 'floor')}: unknown floor key {sorted(unknown)[0]!r} (height, size)")
+    ms = [m for o in objects for m in o.parts.values()]
+    if ms:
+        b = np.array([m.bounds for m in ms])
+        lo, hi = b[:, 0].min(0), b[:, 1].max(0)
+    else:
+        lo, hi = np.array([-2.0, -2.0, 0.0]), np.array([2.0, 2.0, 0.0])
+    height = float(cfg.get("height", lo[2] if at_bottom else 0.0))
+    center = np.array([(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, 0.0])
+    size = cfg.get("size") or [max(4.0, hi[0] - lo[0] + 3.0), max(4.0, hi[1] - lo[1] + 3.0)]
+    raw = LDict(name="floor", type="floor", position=[float(center[0]), float(center[1]), 0.0],
+                params={"height": height, "size": [float(s) for s in size]})
+    raw.line = line_of(spec, "floor") or 0
+    raw.key_lines = {}
+    return build_object(raw, path, path.parent, TYPES, {o.name for o in objects})
+
