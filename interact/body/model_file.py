@@ -2,8 +2,9 @@
 
 The official .pkl files are Python 2 pickles holding chumpy objects and scipy sparse matrices.
 They load here without chumpy and without running arbitrary code: `SafeUnpickler` admits only
-numpy arrays, numpy dtypes/scalars, scipy sparse matrices and chumpy `Ch` objects (turned into
-their arrays), and refuses every other class.
+numpy arrays, numpy dtypes/scalars, scipy sparse matrices (old `scipy.sparse.csc` paths too),
+chumpy `Ch` objects (turned into their arrays) and sets of plain values (chumpy keeps one in
+every `Ch`), and refuses every other class.
 """
 
 from __future__ import annotations
@@ -113,6 +114,8 @@ class SafeUnpickler(pickle.Unpickler):
             return _latin1_bytes
         if module in ("__builtin__", "builtins") and name == "object":
             return object
+        if module in ("__builtin__", "builtins") and name in _PLAIN_SETS:  # chumpy's Ch keeps a set
+            return _PLAIN_SETS[name]
         if module.startswith("chumpy") and name == "Ch":
             return _ChumpyArray
         if module.startswith("scipy.sparse") and name == "csc_matrix":
@@ -127,6 +130,21 @@ def _latin1_bytes(text, encoding="latin1"):
     if not isinstance(text, str) or encoding not in ("latin1", "latin-1"):
         raise pickle.UnpicklingError("_codecs.encode is only allowed for latin-1 text")
     return text.encode("latin1")
+
+
+def _plain(kind):
+    """`set`/`frozenset` restricted to plain values (what chumpy's `_dirty_vars` holds)."""
+
+    def build(items=()):
+        items = list(items)
+        if not all(isinstance(x, (str, bytes, int, float, bool, type(None))) for x in items):
+            raise pickle.UnpicklingError(f"a {kind.__name__} of non-plain values is not allowed in a body model file")
+        return kind(items)
+
+    return build
+
+
+_PLAIN_SETS = {"set": _plain(set), "frozenset": _plain(frozenset)}
 
 
 def _numpy_scalar(dtype, data=None):

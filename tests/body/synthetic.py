@@ -72,14 +72,33 @@ def make_arrays(kind: str, seed: int = 0, zero_posedirs: bool = False, hand_pca:
     return data
 
 
-class _Ch:  # pickled as chumpy.ch.Ch with state {'x': array}, like chumpy's __getstate__
+class _Ch:
+    """Pickles as chumpy.ch.Ch does: `copyreg._reconstructor` and the instance state that chumpy's
+    `__getstate__` keeps (its `__dict__` less `_parents` and `_cache`), `_dirty_vars` a set included."""
+
     def __init__(self, x):
         self.x = x
 
     def __reduce_ex__(self, protocol):
         import copyreg
 
-        return copyreg._reconstructor, (type(self), object, None), {"x": self.x}
+        state = {"x": self.x, "_dirty_vars": {"x"}, "_itr": None, "_depends_on_deps": {}, "_cache_info": {},
+                 "_status": "undefined", "_default_kwargs": {"x": None}}
+        return copyreg._reconstructor, (type(self), object, None), state
+
+
+class _OldCsc:
+    """Pickles as the scipy of the official files did: class `scipy.sparse.csc.csc_matrix`."""
+
+    def __init__(self, m):
+        self.m = sp.csc_matrix(m)
+
+    def __reduce_ex__(self, protocol):
+        import copyreg
+
+        state = {"_shape": self.m.shape, "data": self.m.data, "indices": self.m.indices, "indptr": self.m.indptr,
+                 "maxprint": 50, "format": "csc"}
+        return copyreg._reconstructor, (type(self), object, None), state
 
 
 def write_pkl(data: dict, path: Path) -> Path:
@@ -87,13 +106,16 @@ def write_pkl(data: dict, path: Path) -> Path:
     pkg = types.ModuleType("chumpy")
     _Ch.__module__, _Ch.__qualname__, _Ch.__name__ = "chumpy.ch", "Ch", "Ch"
     mod.Ch = _Ch
-    saved = {k: sys.modules.get(k) for k in ("chumpy", "chumpy.ch")}
-    sys.modules.update({"chumpy": pkg, "chumpy.ch": mod})
+    csc = types.ModuleType("scipy.sparse.csc")
+    _OldCsc.__module__, _OldCsc.__qualname__, _OldCsc.__name__ = "scipy.sparse.csc", "csc_matrix", "csc_matrix"
+    csc.csc_matrix = _OldCsc
+    saved = {k: sys.modules.get(k) for k in ("chumpy", "chumpy.ch", "scipy.sparse.csc")}
+    sys.modules.update({"chumpy": pkg, "chumpy.ch": mod, "scipy.sparse.csc": csc})
     try:
         payload = dict(data)
         for key in ("v_template", "shapedirs", "weights"):
             payload[key] = _Ch(data[key])
-        payload["J_regressor"] = sp.csc_matrix(data["J_regressor"])
+        payload["J_regressor"] = _OldCsc(data["J_regressor"])
         payload["bs_style"] = "lbs"
         payload["bs_type"] = "lrotmin"
         with open(path, "wb") as fh:

@@ -10,7 +10,7 @@ import torch
 from interact.body import BodyModel
 from interact.body.model_file import load_model_file
 from interact.errors import InteractError
-from tests.body.synthetic import make_arrays, write_npz
+from tests.body.synthetic import make_arrays, write_npz, write_pkl
 
 
 @pytest.mark.parametrize("kind,joints,verts", [("smpl", 24, 6890), ("smplh", 52, 6890), ("smplx", 55, 10475)])
@@ -61,6 +61,26 @@ def test_pickle_that_runs_code_is_refused(tmp_path):
     assert not os.path.exists("/tmp/interact_pwned")
 
 
+def test_official_chumpy_pickles_load(tmp_path):
+    """The stand-in pickles what chumpy and the old scipy pickled: `__builtin__.set` in every Ch's
+    state and `scipy.sparse.csc.csc_matrix`; both load, and equal the .npz of the same arrays."""
+    data = make_arrays("smpl")
+    path = write_pkl(data, tmp_path / "SMPL_NEUTRAL.pkl")
+    raw = path.read_bytes()
+    assert b"c__builtin__\nset" in raw and b"cscipy.sparse.csc\ncsc_matrix" in raw and b"cchumpy.ch\nCh" in raw
+    m = load_model_file(path)
+    np.testing.assert_allclose(m.v_template, data["v_template"], rtol=1e-6)
+    np.testing.assert_allclose(m.J_regressor, data["J_regressor"])
+
+
+def test_a_set_of_objects_is_refused(tmp_path):
+    path = tmp_path / "sets.pkl"
+    with open(path, "wb") as fh:
+        pickle.dump({"v_template": {("a", 1)}}, fh, protocol=2)
+    with pytest.raises(InteractError, match="non-plain values"):
+        BodyModel.from_file(path)
+
+
 @pytest.mark.parametrize("case", ["missing", "corrupted", "other_kind", "mano", "wrong_ext"])
 def test_bad_files_give_one_clear_line(tmp_path, case):
     if case == "missing":
@@ -108,7 +128,7 @@ def test_missing_parameters_default_to_zero_at_batch_size(model_files):
     out = m(transl=torch.ones(4, 3))  # smplx fails here unless every tensor is passed
     rest = m()
     assert out.vertices.shape[0] == 4
-    torch.testing.assert_close(out.vertices[2] - 1.0, rest.vertices[0], atol=1e-6, rtol=0)
+    torch.testing.assert_close(out.vertices[2] - 1.0, rest.vertices[0], atol=1e-5, rtol=0)  # float32 of v + 1 - 1
 
 
 def test_fewer_betas_than_the_file_holds(model_files):
