@@ -34,8 +34,8 @@ import torch  # noqa: E402
 import torch.nn.functional as F  # noqa: E402
 
 from interact.body.rotations import axis_angle_to_matrix  # noqa: E402
-from interact.text import captioner  # noqa: E402
-from interact.text.alignment import GENERIC_REST, TO_WORLD, WEIGHTS, AlignmentModel, PoseEncoder, forward_kinematics, pose_features  # noqa: E402
+from interact.text.pose import captioner  # noqa: E402
+from interact.text.pose.alignment import GENERIC_REST, TO_WORLD, WEIGHTS, AlignmentModel, PoseEncoder, forward_kinematics, pose_features  # noqa: E402
 
 # body_pose slots (joint index - 1)
 HIP = {1: 0, -1: 1}
@@ -176,7 +176,7 @@ def joints_of(rest, body_pose, root):
 
 
 def embed_texts(texts: list[str], log) -> torch.Tensor:
-    from interact.text.encoder import encode
+    from interact.text.language.encoder import encode
 
     uniq = sorted(set(texts))
     t0 = time.time()
@@ -269,8 +269,8 @@ DRIVE_PROMPTS = [
 def drive_to_text(model: AlignmentModel, prompts=DRIVE_PROMPTS, steps: int = 100, seed: int = 0, weight_primary=0.0):
     """From the rest pose, maximise the smoothed alignment score (+ an L2 prior); report which prompts'
     posecodes then hold (checked with the rule score). weight_primary > 0 adds the posecode loss."""
-    from interact.text.encoder import encode
-    from interact.text.score import TextScore
+    from interact.text.language.encoder import encode
+    from interact.text.pose.score import TextScore
 
     g = torch.Generator().manual_seed(seed)
     P = torch.as_tensor(encode(prompts))
@@ -350,7 +350,7 @@ def main(argv=None):
     log(f"held-out retrieval before hard negatives: {ev0}")
 
     # hard negatives
-    from interact.text.score import CONCEPTS, TextScore
+    from interact.text.pose.score import CONCEPTS, TextScore
 
     prompt_pool = sorted({p for _, _, ph in CONCEPTS.values() for p in ph})
     negs = []

@@ -18,7 +18,7 @@ def register(sub) -> None:
 
 
 def _parse(args) -> int:
-    from interact.text.parse import parse
+    from interact.text.language.parse import parse
 
     intent = parse(args.text, args.scene)
     print(json.dumps(intent.to_dict(), indent=None if args.compact else 2))

@@ -76,12 +76,12 @@ class Problem:
         self.text = None
         self.align = None
         if phrases:
-            from interact.text.score import TextScore
+            from interact.text.pose.score import TextScore
 
             self.text = TextScore.from_phrases(phrases)
             # secondary term: the wordless pose encoder (OOHMG-style), smoothed over noisy copies
-            from interact.text.alignment import AlignmentModel
-            from interact.text.encoder import encode
+            from interact.text.pose.alignment import AlignmentModel
+            from interact.text.language.encoder import encode
 
             self.align = AlignmentModel.load()
             self.align_text = torch.as_tensor(encode([", ".join(phrases)])[0])
@@ -130,7 +130,7 @@ class Problem:
         """Contacts a person expects without saying them: seated on furniture, the feet rest on
         the floor, unless the prompt places the feet itself, the posture is riding/lying, or
         the floor in front of the seat is out of reach or covered (a boat's hull, a high stool)."""
-        from interact.text.parse import Relation
+        from interact.text.language.intent import Relation
 
         if "floor.surface" not in scene.part_names():
             return []

@@ -102,7 +102,7 @@ def optimise(text: str, scene, body=None, config: OptimConfig | str | None = Non
     from interact.body import BodyModel
     from interact.optim.solver import solve
     from interact.scene import Scene
-    from interact.text.parse import parse
+    from interact.text.language.parse import parse
 
     timings = {}
     t_start = time.perf_counter()
@@ -146,7 +146,7 @@ def optimise(text: str, scene, body=None, config: OptimConfig | str | None = Non
             scores = problem.text.score(out.joints)
         for r in rows:
             r["text_score"] = float(scores[r["candidate"]])
-    from interact.text.captioner import caption
+    from interact.text.pose.captioner import caption
 
     cap = caption(out.joints[best:best + 1])
     result = Result(

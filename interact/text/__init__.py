@@ -1,4 +1,5 @@
-"""Text: the offline sentence encoder, prompt parsing into an intent, pose captions and scores.
+"""Text, in two parts: language (`text.language`: the offline sentence encoder, clauses, the parser
+into an intent) and pose meaning (`text.pose`: posecodes, postures, captions, scores, alignment).
 
 Exports resolve lazily (PEP 562), so `import interact.text` imports neither torch nor the model.
 """
@@ -7,17 +8,17 @@ from importlib import import_module
 
 # public name -> module that defines it (add entries here; keep this file import-free)
 _EXPORTS = {
-    "TextEncoder": "interact.text.encoder",
-    "encode": "interact.text.encoder",
-    "get_encoder": "interact.text.encoder",
-    "Intent": "interact.text.parse",
-    "Relation": "interact.text.parse",
-    "parse": "interact.text.parse",
-    "TextScore": "interact.text.score",
-    "SelectedPosecode": "interact.text.score",
-    "caption": "interact.text.captioner",
-    "describe": "interact.text.captioner",
-    "AlignmentModel": "interact.text.alignment",
+    "TextEncoder": "interact.text.language.encoder",
+    "encode": "interact.text.language.encoder",
+    "get_encoder": "interact.text.language.encoder",
+    "Intent": "interact.text.language.intent",
+    "Relation": "interact.text.language.intent",
+    "parse": "interact.text.language.parse",
+    "TextScore": "interact.text.pose.score",
+    "SelectedPosecode": "interact.text.pose.score",
+    "caption": "interact.text.pose.captioner",
+    "describe": "interact.text.pose.captioner",
+    "AlignmentModel": "interact.text.pose.alignment",
 }
 
 __all__ = sorted(_EXPORTS)

@@ -11,7 +11,7 @@ from interact.optim.config import OptimConfig
 from interact.optim.objective import TOUCH_MARGIN, Objective, contact_distance
 from interact.optim.problem import Problem
 from interact.scene import Scene
-from interact.text.parse import parse
+from interact.text.language.parse import parse
 
 PIANO = "sitting and playing piano, hands on piano keys, feet flat on the ground"
 

@@ -6,7 +6,7 @@ from pathlib import Path
 import pytest
 import torch
 
-from interact.text.alignment import AlignmentModel
+from interact.text.pose.alignment import AlignmentModel
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -32,7 +32,7 @@ def test_record_says_how(model):
 
 
 def test_score_is_smoothed_and_differentiable(model):
-    from interact.text.encoder import encode
+    from interact.text.language.encoder import encode
 
     t = torch.as_tensor(encode("raising both hands above the head"))[0]
     bp = torch.zeros(3, 63, requires_grad=True)
@@ -50,8 +50,8 @@ def test_score_is_smoothed_and_differentiable(model):
 def test_heldout_retrieval(model, tool):
     """Unseen poses (another seed), paraphrased captions (another caption seed): well above chance."""
     from interact.body.rotations import axis_angle_to_matrix  # noqa: F401  (the tool's own imports)
-    from interact.text import captioner
-    from interact.text.encoder import encode
+    from interact.text.pose import captioner
+    from interact.text.language.encoder import encode
 
     n = 200
     g = torch.Generator().manual_seed(4242)

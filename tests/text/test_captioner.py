@@ -5,7 +5,7 @@ import re
 import pytest
 import torch
 
-from interact.text import captioner
+from interact.text.pose import captioner, posecodes
 from tests.text.text_poses import CANON
 
 
@@ -40,8 +40,14 @@ def test_describe_lists_what_holds(canon):
     ids = [r[0] for r in rows]
     assert ids[0] in {"kneeling_on_left_knee", "arms_down"} and "kneeling_on_left_knee" in ids
     assert "kneeling_on_right_knee" not in ids
-    assert all(t > 0.5 for _, _, t in rows)
-    assert all(isinstance(text, str) and text for _, text, _ in rows)
+    assert "left_knee_on_ground" in ids and "right_knee_on_ground" not in ids
+    # exactly the posecodes whose truth clears the threshold, with their truths, postures first
+    truth = posecodes.truth(canon["kneeling_on_left_knee"])[0]
+    held = {posecodes.IDS[i]: float(t) for i, t in enumerate(truth) if t > captioner.HOLD}
+    assert {r[0]: r[2] for r in rows} == pytest.approx(held)
+    kinds = [posecodes.POSECODES[i].kind == "posture" for i in ids]
+    assert kinds == sorted(kinds, reverse=True)
+    assert all(text == posecodes.POSECODES[i].text or text in captioner.TABLE[i][0] for i, text, _ in rows)
 
 
 def test_sides_are_right(canon):

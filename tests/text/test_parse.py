@@ -6,7 +6,7 @@ import pytest
 
 from interact.body.parts_vocab import PART_NAMES, PLURAL
 from interact.errors import InteractError
-from interact.text.parse import Intent, parse
+from interact.text.language.parse import Intent, parse
 
 _SCENES: dict = {}
 

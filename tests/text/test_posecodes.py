@@ -5,7 +5,7 @@ import math
 import pytest
 import torch
 
-from interact.text import posecodes as pc
+from interact.text.pose import posecodes as pc
 from tests.text.text_poses import CANON, world_orient
 
 

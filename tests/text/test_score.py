@@ -3,7 +3,7 @@
 import pytest
 import torch
 
-from interact.text.score import TextScore
+from interact.text.pose.score import TextScore
 from tests.text.text_poses import CANON, world_orient
 
 # prompt -> the posecode the score must select (display id); most phrasings are not in the vocabulary
@@ -57,7 +57,7 @@ HELDOUT = {
 
 
 def test_heldout_paraphrases():
-    from interact.text.score import CONCEPTS, _words
+    from interact.text.pose.score import CONCEPTS, _words
 
     vocab = {" ".join(_words(p)) for _, _, ph in CONCEPTS.values() for p in ph}
     assert not [p for p in HELDOUT if " ".join(_words(p)) in vocab]
@@ -134,7 +134,7 @@ DRIVE = [
 
 def test_drive_to_text(bodies):
     """From the rest pose (random headings), the score alone + an L2 prior reaches every prompt's posecodes."""
-    from interact.text import captioner, posecodes
+    from interact.text.pose import captioner, posecodes
 
     scores = [TextScore.from_phrases([p]) for p, _ in DRIVE]
     B = len(DRIVE)

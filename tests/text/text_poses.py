@@ -39,7 +39,7 @@ class Bodies:
             self.model = BodyModel.default()
             self.name = "BodyModel.default()"
         except Exception as exc:  # the default body asset is built by another stage
-            from interact.text.alignment import GENERIC_REST
+            from interact.text.pose.alignment import GENERIC_REST
 
             warnings.warn(f"default body unavailable ({exc}); text tests use the generic skeleton")
             self.rest = torch.tensor(GENERIC_REST)
@@ -56,7 +56,7 @@ class Bodies:
             j = out.joints[:, :22]
         else:
             from interact.body.rotations import axis_angle_to_matrix
-            from interact.text.alignment import forward_kinematics
+            from interact.text.pose.alignment import forward_kinematics
 
             rot = axis_angle_to_matrix(body_pose.reshape(B, 21, 3))
             j = forward_kinematics(self.rest, rot, axis_angle_to_matrix(global_orient))

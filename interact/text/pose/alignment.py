@@ -26,6 +26,7 @@ import torch.nn.functional as F
 
 from interact.body.lbs import KinematicChain
 from interact.body.rotations import axis_angle_to_matrix, matrix_to_rot6d
+from interact.text.pose.features import JOINT
 
 ASSETS = Path(__file__).resolve().parent / "assets"
 WEIGHTS = ASSETS / "alignment.safetensors"
@@ -64,7 +65,8 @@ def forward_kinematics(rest: torch.Tensor, rotmats: torch.Tensor, root: torch.Te
 
 def heading_frame(joints: torch.Tensor) -> torch.Tensor:
     """(B,3,3) rows: left, forward, up of the body's heading (world +Z up)."""
-    left = (joints[:, 1] - joints[:, 2]) + (joints[:, 16] - joints[:, 17])
+    J = JOINT
+    left = (joints[:, J["left_hip"]] - joints[:, J["right_hip"]]) + (joints[:, J["left_shoulder"]] - joints[:, J["right_shoulder"]])
     left = torch.stack([left[:, 0], left[:, 1], torch.zeros_like(left[:, 0])], -1)
     left = F.normalize(left + torch.tensor([1e-6, 0, 0], dtype=left.dtype), dim=-1)
     up = torch.zeros_like(left)

@@ -40,26 +40,6 @@ BODY_WORDS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "buttocks": (("buttocks", "bottom", "butt", "backside"), ()),
 }
 
-# body parts that touch things alike: an explicit part and an affordance part of one family refer
-# to the same contact ("hands on the keys" and play's "fingertips on keys").
-FAMILIES = {
-    "hand": ("hand", "palm", "fingers", "fingertips", "thumb", "wrist"),
-    "arm": ("arm", "forearm", "elbow", "upper_arm", "shoulder"),
-    "foot": ("foot", "sole", "heel", "toes"),
-    "leg": ("leg", "thigh", "knee", "shin"),
-    "seat": ("buttocks", "pelvis"),
-    "back": ("back", "upper_back", "lower_back"),
-    "front": ("chest", "belly"),
-    "head": ("head", "face", "neck"),
-}
-
-# base part -> the part it lies within (for "hands on the keys" taking play's "fingertips")
-INSIDE = {
-    "fingertips": "fingers", "fingers": "hand", "thumb": "hand", "palm": "hand", "wrist": "arm", "hand": "arm",
-    "forearm": "arm", "upper_arm": "arm", "elbow": "arm", "sole": "foot", "heel": "foot", "toes": "foot",
-    "thigh": "leg", "knee": "leg", "shin": "leg", "upper_back": "back", "lower_back": "back",
-}
-
 # posture (interact.scene.affordance.POSTURES) -> phrasings
 POSTURE_WORDS: dict[str, tuple[str, ...]] = {
     "standing": ("standing", "standing up", "standing upright", "on his feet"),

@@ -23,7 +23,7 @@ from functools import lru_cache
 import numpy as np
 import torch
 
-from interact.text import posecodes as pc
+from interact.text.pose import posecodes as pc
 
 # concept -> (mapping, default side, phrasings). mapping: a posecode id, or a pattern with {s}
 # (optionally "pattern|both-id": the id used when both sides are meant).
@@ -289,7 +289,7 @@ def _neutral(clause: str) -> tuple[str, str | None, bool]:
 
 @lru_cache(maxsize=1)
 def _vocab():
-    from interact.text.encoder import encode
+    from interact.text.language.encoder import encode
 
     names, texts = [], []
     for name, (_, _, phr) in CONCEPTS.items():
@@ -302,7 +302,7 @@ def _vocab():
 
 def _sims(text: str) -> dict[str, tuple[float, str]]:
     """concept -> (best similarity, best phrasing) for one side-neutral clause."""
-    from interact.text.encoder import encode
+    from interact.text.language.encoder import encode
 
     names, texts, emb = _vocab()
     e = np.asarray(encode([text]), dtype=np.float32)[0]

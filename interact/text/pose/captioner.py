@@ -14,7 +14,7 @@ import random
 
 import torch
 
-from interact.text import posecodes as pc
+from interact.text.pose import posecodes as pc
 
 HOLD = 0.5
 

@@ -1,0 +1,41 @@
+"""What a prompt asks for: `Intent` (posture, relations, affordances, pose phrases, leftovers)."""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field
+
+
+@dataclass
+class Relation:
+    """A requested contact: `body_part` (parts_vocab name) `kind` `object_part` ("piano.keys")."""
+
+    body_part: str
+    object_part: str
+    kind: str = "on"
+    clause: str = ""
+    score: float = 1.0
+    source: str = "explicit"   # "explicit" (named in words), "affordance", or "posture" (support)
+
+
+@dataclass
+class Intent:
+    """What a prompt asks for, in terms the optimiser and the report use."""
+
+    prompt: str
+    posture: str | None = None
+    relations: list[Relation] = field(default_factory=list)
+    affordances: list[tuple[str, str]] = field(default_factory=list)   # (object, action)
+    pose_phrases: list[str] = field(default_factory=list)
+    unknown: list[str] = field(default_factory=list)
+    warnings: list[str] = field(default_factory=list)
+
+    def to_dict(self) -> dict:
+        d = asdict(self)
+        d["affordances"] = [{"object": o, "action": a} for o, a in self.affordances]
+        for r in d["relations"]:
+            r["score"] = round(float(r["score"]), 4)
+        return d
+
+    def relation_set(self) -> set[tuple[str, str]]:
+        """{(body_part, object_part)}: handy for checks."""
+        return {(r.body_part, r.object_part) for r in self.relations}

@@ -1,0 +1,413 @@
+"""Prompts into an `Intent`: posture, body-part <-> object-part relations, pose phrases, leftovers.
+
+Open vocabulary by MiniLM similarity: a prompt is split into clauses; the word n-grams of each
+clause are matched against the body-part vocabulary and the scene's object and part names; each
+clause is matched against the scene's affordance phrases (plus "looking at the X"-style phrases
+that touch nothing, so a clause that merely names an object does not become a contact) and
+against posture phrasings. Sides (left/right/both/one) and negation are rules. Rules of the
+result:
+
+- a clause naming a body part and a scene part ("hands on the piano keys") is a relation; the
+  body part takes the affordance's finer part of the same family ("hands" -> "fingertips");
+- a clause matching an affordance ("perched on the bench") brings its contacts and posture;
+- explicit relations override affordance relations on the same body-part family and side;
+- a clause naming no object ("sitting") brings weak contacts: another clause's affordance on the
+  same body part wins ("sitting and paddling a boat": the boat's seat, not the floor);
+- prepositions are rules: "on / in / across / along ..." say the clause touches what it names (an
+  affordance need only beat the non-contact phrases), "at / next to / in front of ..." only say
+  where ("sitting at the piano": the bench, not the piano's `play`);
+- words that name a body part but no contact are idioms: "face down" / "belly up" (which way the
+  body faces; it rules out affordances resting the other side), "on foot", "by hand";
+- a posture that needs support gets it: standing-like -> soles on the floor, sitting -> a seat
+  (or the floor), lying -> a bed/seat (or the floor), except for a limb the prompt leaves open
+  ("on one leg", "on one knee"); relations never name an absent object;
+- everything else is a pose phrase (for the pose-text score) or `unknown`, never dropped, and a
+  prompt naming an object the scene lacks gets a warning.
+
+The parse runs in named steps: each clause is read (`_read_clause`) and handed to the first
+step that takes it (`_CLAUSE_STEPS`); then the posture is chosen, affordances waiting on it are
+settled, relations are merged and the posture's support is added.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+from interact.body.parts_vocab import family, overlaps, split_part
+from interact.errors import InteractError
+from interact.text.language import tuning as T
+from interact.text.language import vocab as V
+from interact.text.language.clauses import WORD, Mention, facing_of, preposition
+from interact.text.language.intent import Intent, Relation
+from interact.text.language.lexicon import FloorOnly, as_words
+from interact.text.language.matching import Matcher
+
+
+@dataclass
+class _Clause:
+    """One clause as read: its words, mentions, embedding and the posture it states."""
+
+    text: str
+    tokens: list[str]
+    emb: object
+    bodies: list[Mention]
+    objs: list[Mention]
+    missing: list[Mention]
+    negated: bool
+    posture: str | None
+    p_score: float
+    facing: str | None
+
+
+@dataclass
+class _State:
+    """What the clauses have asked for so far."""
+
+    intent: Intent
+    explicit: list[Relation] = field(default_factory=list)
+    from_aff: list[tuple[bool, tuple[str, str], Relation]] = field(default_factory=list)   # (weak, affordance, relation)
+    stated: list[tuple[float, str, str]] = field(default_factory=list)   # (score, posture, clause)
+    implied: list[str] = field(default_factory=list)
+    tentative: list[tuple[tuple[str, str], str | None, list[Relation]]] = field(default_factory=list)
+    support_blocked: bool = False
+    previous: set[str] = field(default_factory=set)    # objects the last clause named
+    before: set[str] = field(default_factory=set)      # ... and the one before it (for the clause now read)
+    all_places: set[str] = field(default_factory=set)  # objects named only as where the body is ("at the table")
+
+
+# ---------------------------------------------------------------------------------------------
+# reading a clause
+
+def _read_clause(p: Matcher, text: str, tokens: list[str], mentions: list[Mention], emb) -> _Clause:
+    bodies = [m for m in mentions if m.kind == "body"]
+    objs = [m for m in mentions if m.kind == "scene"]
+    posture, p_score = p.posture_of(emb)
+    if objs and not bodies:   # "standing in front of the piano": the posture is in the words before the place
+        lead = p.lead_words(tokens, objs[0].start)
+        if lead:
+            p2, s2 = p.posture_of(p.encode([lead])[0])
+            if p2 is not None and s2 > p_score:
+                posture, p_score = p2, s2
+    if len(bodies) >= 2 and not objs:   # "hands on the knees": a body-body contact states no posture
+        p_score = 0.0
+    return _Clause(text, tokens, emb, bodies, objs, [m for m in mentions if m.kind == "missing"],
+                   any(t in V.NEGATION or t.endswith("n't") for t in tokens), posture, p_score, facing_of(tokens))
+
+
+def _take_affordance(p: Matcher, st: _State, i: int, score: float, clause: str, bodies=(), strict: bool = False,
+                     weak: bool = False) -> None:
+    """Take affordance i's contacts; `strict`: only if its posture fits the final one; `weak`:
+    matched by a clause that names no object ("sitting"), so any other affordance's contacts on
+    the same body part win ("sitting and paddling the boat": the boat's seat, not the floor)."""
+    a = p.s.affordances[i]
+    one = {family(b.base) for b in bodies if b.side == "one" or strict}
+    one |= {T.LIMB.get(f, f) for f in one}
+    sided = {(T.LIMB.get(family(b.base)), b.side) for b in bodies if b.side in ("left", "right")}
+    rels = []
+    for c in a.contacts:
+        fam = family(c.body_part)
+        cside = split_part(c.body_part)[1]
+        if fam in one or T.LIMB.get(fam) in one:   # "kneeling on one knee": which one is the pose score's
+            continue
+        limb = T.LIMB.get(fam)
+        if any(lb == limb and cside != side for lb, side in sided):   # "standing on the right leg"
+            continue
+        rels.append(Relation(c.body_part, c.object_part, c.kind, clause, score, "affordance"))
+    if strict:
+        st.tentative.append(((a.object, a.action), a.posture, rels))
+        return
+    if (a.object, a.action) not in st.intent.affordances:
+        st.intent.affordances.append((a.object, a.action))
+    st.from_aff.extend((weak, (a.object, a.action), r) for r in rels)
+    if a.posture:
+        st.implied.append(a.posture)
+
+
+# ---------------------------------------------------------------------------------------------
+# clause steps: each takes the clause (returns True) or leaves it to the next
+
+def _warn_missing(p: Matcher, st: _State, c: _Clause) -> bool:
+    """A clause naming an object the scene lacks gets a warning (and is read on)."""
+    for m in c.missing:
+        have = ", ".join(sorted(p.s.objects)) or "nothing"
+        st.intent.warnings.append(f"the prompt names '{m.target}' ('{c.text}') but {p.scene_name} has no "
+                                  f"such object (it has: {have}); that clause makes no contact")
+    return False
+
+
+def _negated(p: Matcher, st: _State, c: _Clause) -> bool:
+    """ "not touching the piano" is not supported (reported); "not bending" is a pose phrase."""
+    if not c.negated:
+        return False
+    if c.objs or c.missing:
+        st.intent.unknown.append(c.text)
+        st.intent.warnings.append(f"'{c.text}': negated contacts are not supported; ignored")
+    else:
+        st.intent.pose_phrases.append(c.text)
+    return True
+
+
+def _names_missing_object(p: Matcher, st: _State, c: _Clause) -> bool:
+    """A clause about an absent object keeps only its stated posture (and no support contact)."""
+    if not c.missing:
+        return False
+    if c.p_score >= T.T_POSTURE:
+        st.stated.append((c.p_score, c.posture, c.text))
+        st.support_blocked = True
+    st.intent.unknown.append(c.text)
+    return True
+
+
+def _remember_objects(p: Matcher, st: _State, c: _Clause) -> bool:
+    """The objects this clause names become the ones a following bare verb acts on."""
+    named = {p.s.object_of(m.target) for m in c.objs}
+    st.before, st.previous = st.previous, named or st.previous
+    return False
+
+
+def _body_on_body(p: Matcher, st: _State, c: _Clause) -> bool:
+    """ "hands on the knees": body on body, for the pose score."""
+    if len(c.bodies) >= 2 and not c.objs:
+        st.intent.pose_phrases.append(c.text)
+        return True
+    return False
+
+
+def _explicit_contact(p: Matcher, st: _State, c: _Clause) -> bool:
+    """ "hands on the piano keys": a relation per subject body part, plus the affordance it belongs to."""
+    if not (c.bodies and c.objs):
+        return False
+    n_explicit = len(st.explicit)
+    subjects = [b for b in c.bodies if b.start < c.objs[0].start] or [b for b in c.bodies if b.start > c.objs[-1].start]
+    for b in subjects:
+        after = [o for o in c.objs if o.start > b.start] or c.objs
+        o = after[0]
+        part = p.resolve_part(o, b.base, c.posture if c.p_score >= T.T_POSTURE else None)
+        said_kind = p.kind_of(c.tokens)
+        for part, body_part, aff_kind in p.sided(b, part, st.intent.warnings, c.text, c.tokens,
+                                                 plural_object=o.text.endswith("s")):
+            kind = said_kind or aff_kind or "on"
+            st.explicit.append(Relation(body_part, part, kind, c.text, min(b.score, o.score), "explicit"))
+    named = {p.s.object_of(m.target) for m in c.objs}
+    s, i, null = p.match_affordance(c.emb, named, facing=c.facing)
+    if s >= T.T_AFF_EXPLICIT and s >= null + T.MARGIN:
+        _take_affordance(p, st, i, s, c.text, c.bodies, strict=True)
+    else:   # "holding the paddle with both hands": the affordance whose contact this is
+        i = p.affordance_with(st.explicit[n_explicit:], c.emb)
+        if i >= 0:
+            _take_affordance(p, st, i, s, c.text, c.bodies, strict=True)
+    if c.p_score >= T.T_POSTURE_EXPLICIT:   # "feet on the floor" is near "on his feet": no posture
+        st.stated.append((c.p_score, c.posture, c.text))
+    return True
+
+
+def _affordance(p: Matcher, st: _State, c: _Clause) -> bool:
+    """ "perched on the bench", "sitting", "sits at the piano and plays": an affordance's contacts."""
+    named = {p.s.object_of(m.target) for m in c.objs}
+    preps = [preposition(c.tokens, o.start) for o in c.objs]
+    # "walking on a bridge": a contact preposition says the clause touches what it names, so an
+    # affordance only has to beat the non-contact phrases ("walking towards the bridge")
+    margin = 0.0 if "contact" in preps else T.MARGIN
+    # "sitting at the piano": a posture at a place; the place is not what the body rests on
+    at_place = bool(c.objs) and c.p_score >= T.T_POSTURE and all(x == "place" for x in preps)
+    where = set() if at_place else named
+    places = frozenset(named) if at_place else frozenset()   # not what the body rests on
+    st.all_places |= places
+    if "contact" in preps and "place" in preps:   # "sitting on the ground next to the bench": the ground
+        where = {p.s.object_of(o.target) for o, x in zip(c.objs, preps) if x != "place"}
+    said = c.posture if c.p_score >= T.T_POSTURE else None
+    s, i, null, thr = -1.0, -1, -1.0, T.T_AFF_OBJ
+    if not c.objs and not c.bodies and st.before:
+        # "sits at the piano and plays", "sitting on the couch, leaning back": a bare verb acts on
+        # the previous clause's object first
+        s, i, null = p.match_affordance(c.emb, st.before, said, c.facing)
+        where = st.before
+    other_pose = not c.objs and c.posture is None and float((p.v.posture_emb @ c.emb).max()) >= T.T_POSTURE
+    if not (i >= 0 and s >= thr and s >= null + margin) and not other_pose:   # "on all fours": no kneel
+        s, i, null = p.match_affordance(c.emb, where if c.objs else set(), said, c.facing, places)
+        thr = T.T_AFF_OBJ if (where and c.objs) else T.T_AFF
+        where = where if c.objs else set()
+    if not (i >= 0 and s >= thr and s >= null + margin):
+        return False
+    _take_affordance(p, st, i, s, c.text, c.bodies, weak=not where)
+    if c.p_score >= T.T_POSTURE:
+        st.stated.append((c.p_score, c.posture, c.text))
+    if c.bodies or (not c.objs and c.p_score >= T.T_POSTURE):
+        # "squatting", "kneeling on one knee", "standing on the right leg": also a pose to score
+        st.intent.pose_phrases.append(c.text)
+    return True
+
+
+def _stated_posture(p: Matcher, st: _State, c: _Clause) -> bool:
+    """A clause that states a posture and matches no affordance: the posture, and a pose to score."""
+    if c.p_score < T.T_POSTURE:
+        return False
+    st.stated.append((c.p_score, c.posture, c.text))
+    st.intent.pose_phrases.append(c.text)
+    return True
+
+
+def _pose_or_unknown(p: Matcher, st: _State, c: _Clause) -> bool:
+    """The rest: a pose description for the pose-text score, or not understood."""
+    pose_like = float((p.v.pose_emb @ c.emb).max())
+    if (c.bodies or pose_like >= T.T_POSE) and not c.objs:
+        st.intent.pose_phrases.append(c.text)
+    else:
+        st.intent.unknown.append(c.text)
+    return True
+
+
+_CLAUSE_STEPS = (_warn_missing, _negated, _names_missing_object, _remember_objects, _body_on_body,
+                 _explicit_contact, _affordance, _stated_posture, _pose_or_unknown)
+
+
+# ---------------------------------------------------------------------------------------------
+# after the clauses
+
+def _choose_posture(st: _State) -> None:
+    """A stated posture (best score) beats one an affordance implies."""
+    intent = st.intent
+    if st.stated:
+        # near-ties (within TIE) go to the more specific posture, so that 1e-7 differences in
+        # embeddings (batch composition) never flip the result
+        best = max(sc for sc, _, _ in st.stated)
+        close = {x for sc, x, _ in st.stated if sc >= best - T.TIE}
+        spec = T.SPECIFICITY
+        intent.posture = min(close, key=lambda x: (spec.index(x) if x in spec else len(spec), x))
+        others = {x for _, x, _ in st.stated} - {intent.posture}
+        others = {x for x in others if frozenset((x, intent.posture)) not in T.COMPATIBLE_POSTURES}
+        if others:
+            intent.warnings.append(f"the prompt states several postures ({intent.posture}, {', '.join(sorted(others))}); "
+                                   f"using {intent.posture}")
+    elif st.implied:
+        intent.posture = st.implied[0]
+    if intent.posture is None:
+        intent.posture = next((x for _, x, _ in st.tentative if x), None)
+
+
+def _settle_tentative(st: _State) -> None:
+    """Affordances found beside explicit contacts count when their posture is the chosen one."""
+    for key, posture, rels in st.tentative:
+        if posture is None or posture == st.intent.posture:
+            if key not in st.intent.affordances:
+                st.intent.affordances.append(key)
+            st.from_aff.extend((False, key, r) for r in rels)
+
+
+def _merge_relations(st: _State) -> list[Relation]:
+    """Explicit words override the affordances' contacts on the same limb; a weak affordance that
+    kept no contact is dropped."""
+    relations = list(st.explicit)
+    kept: dict[tuple[str, str], int] = {}
+    for weak, key, r in sorted(st.from_aff, key=lambda x: x[0]):   # stable: strong ones first
+        kept.setdefault(key, 0)
+        if not any(overlaps(r.body_part, e.body_part) for e in relations):
+            relations.append(r)
+            kept[key] += 1
+    weak_lost = {key for weak, key, _ in st.from_aff if weak and not kept.get(key)}
+    st.intent.affordances = [a for a in st.intent.affordances if a not in weak_lost]
+    return relations
+
+
+def _support(p: Matcher, intent: Intent, relations: list[Relation], prompt: str, places=frozenset()) -> list[Relation]:
+    """Relations a posture needs and the prompt did not give: standing-like -> soles on the
+    floor; sitting / lying / riding -> the best matching affordance with that posture, else the floor."""
+    posture = intent.posture
+    if posture is None:
+        return []
+    has_floor = "floor.surface" in p.s.parts
+    fams = {family(r.body_part) for r in relations}
+    one_limb = re.search(r"\bone (knee|leg|foot)\b", prompt, re.IGNORECASE)
+    if posture in T.STANDING_LIKE:
+        if "foot" in fams or not has_floor or one_limb:   # "standing on one leg": which is the pose score's
+            return []
+        return [Relation("soles", "floor.surface", "on", f"({posture})", 1.0, "posture")]
+    if posture == "kneeling":
+        if "leg" in fams or not has_floor or one_limb:
+            return []
+        return [Relation("knees", "floor.surface", "on", "(kneeling)", 1.0, "posture")]
+    need = {"sitting": "seat", "riding": "seat", "lying": None}.get(posture)
+    if (need and need in fams) or (posture == "lying" and fams & {"back", "front", "seat"}):
+        return []
+    gives = {"sitting": {"seat"}, "riding": {"seat"}, "lying": {"back", "front", "seat"}}[posture]
+    front = re.search(r"\b(front|stomach|belly)\b", prompt, re.IGNORECASE) or facing_of(
+        WORD.findall(prompt.lower())) == "down"
+    if posture == "lying":   # lying face down rests the front, otherwise the back
+        gives = {"front"} if front else {"back", "seat"}
+    cands = [i for i, a in enumerate(p.s.affordances) if a.posture == posture and gives & {
+        family(c.body_part) for c in a.contacts}]
+    cands = [i for i in cands if p.s.affordances[i].object not in places] or cands   # "at the table": not on it
+    if cands:
+        emb = p.encode(prompt)[0]
+        sims = p.s.aff_emb @ emb - p.s.aff_penalty - T.FLOOR_PENALTY * p.s.floor_furniture
+        best = max(cands, key=lambda i: max(sims[k] for k, (_, j) in enumerate(p.s.aff_texts) if j == i))
+        a = p.s.affordances[best]
+        if (a.object, a.action) not in intent.affordances:
+            intent.affordances.append((a.object, a.action))
+        return [Relation(c.body_part, c.object_part, c.kind, f"({posture})", 1.0, "posture")
+                for c in a.contacts if not any(overlaps(c.body_part, r.body_part) for r in relations)]
+    if not has_floor or posture == "riding":
+        return []
+    if posture == "sitting":
+        return [Relation("buttocks", "floor.surface", "on", "(sitting)", 1.0, "posture")]
+    return [Relation("belly" if front else "back", "floor.surface", "on", "(lying)", 1.0, "posture")]
+
+
+def _note_ambiguous(p: Matcher, intent: Intent, prompt: str) -> None:
+    """Warn when a relation's object is one of several of its type the prompt does not tell apart."""
+    words = set(WORD.findall(prompt.lower()))
+    for obj in dict.fromkeys(r.object_part.partition(".")[0] for r in intent.relations):
+        typ = p.s.objects.get(obj)
+        same = [o for o, t in p.s.objects.items() if t == typ]
+        own = set(WORD.findall(as_words(obj).lower())) - set(WORD.findall(as_words(typ).lower()))
+        if len(same) > 1 and not own & words:
+            intent.warnings.append(f"'{as_words(typ)}' could be any of {', '.join(same)}: using {obj} "
+                                   f"(name it, e.g. '{as_words(same[-1])}', to choose)")
+
+
+def _parse(p: Matcher, prompt: str) -> Intent:
+    st = _State(Intent(prompt=prompt))
+    clauses = p.clauses(prompt)
+    if not clauses:
+        raise InteractError(f"the prompt {prompt!r} has no words: pass a sentence such as 'sitting on the bench'")
+    embs = p.encode([c for c, _, _ in clauses])
+    for (text, tokens, mentions), emb in zip(clauses, embs):
+        c = _read_clause(p, text, tokens, mentions, emb)
+        for step in _CLAUSE_STEPS:
+            if step(p, st, c):
+                break
+    _choose_posture(st)
+    _settle_tentative(st)
+    relations = _merge_relations(st)
+    if not st.support_blocked:
+        relations += _support(p, st.intent, relations, prompt, st.all_places)
+    seen = set()
+    for r in relations:
+        key = (r.body_part, r.object_part)
+        if key not in seen:
+            seen.add(key)
+            st.intent.relations.append(r)
+    _note_ambiguous(p, st.intent, prompt)
+    return st.intent
+
+
+def parse(prompt: str, scene=None, encoder=None) -> Intent:
+    """Parse `prompt` against `scene` (an object with `.affordances`, `.part_names()` and
+    `.objects`, or a built-in scene name; None means a bare floor) into an `Intent`."""
+    if not isinstance(prompt, str) or not prompt.strip():
+        raise InteractError("the prompt is empty: pass a sentence such as --text 'sitting on the bench'")
+    if isinstance(scene, str):
+        from interact.scene import Scene
+
+        scene = Scene.load(scene)
+    if scene is None:
+        scene = FloorOnly()
+    if encoder is None:
+        from interact.text.language.encoder import get_encoder
+
+        encoder = get_encoder()
+    return _parse(Matcher(scene, encoder), prompt.strip())
+
+
+__all__ = ["Intent", "Relation", "parse"]
