@@ -1,0 +1,207 @@
+"""The body as an articulated rigid-body model, built from the body model itself (any SMPL, SMPL+H,
+SMPL-X file or the open default body).
+
+- Segments: one per SMPL body joint (pelvis, hips, knees, ..., wrists: 22). Joints beyond the 22
+  (fingers, SMPL's hand joints, SMPL-X jaw and eyes) are fixed at their posed angles and belong to
+  the segment of their nearest body-joint ancestor, so a hand is one rigid piece, fingers as posed.
+- Geometry: each segment's collision shape is the convex hull of the posed vertices it drives
+  (dominant skinning weight), expressed in the segment's joint frame.
+- Mass: the closed rest mesh is voxelised; each interior voxel belongs to the segment of its
+  nearest vertex; mass, centre of mass and inertia per segment follow at human density, so the
+  total is density x the mesh's volume.
+- Joints: the optimiser's per-axis anatomical limits (`interact.body.prior.joint_limits`) on three
+  hinges per joint (x, y, z in the joint frame: a ball joint that can carry per-axis limits; the
+  pose's angles are Euler XYZ of the local rotation); the pelvis is free.
+- Torque limits: an adult's peak isometric joint torques (per axis), scaled by body mass / 75 kg.
+"""
+
+from __future__ import annotations
+
+import hashlib
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+
+from interact.body.skeleton import NUM_BODY_JOINTS, SMPL_BODY_JOINTS
+from interact.errors import InteractError
+
+DENSITY = 1010.0          # kg/m^3, whole human body (lungs included)
+VOXEL = 0.012             # m, voxel edge for the mass integration
+REFERENCE_MASS = 75.0     # kg, the body the torque table below describes
+# Peak isometric torques of an adult (N m, per axis), after Anderson et al. 2007 and the joint
+# strength tables used in OpenSim's full-body models, rounded.
+TORQUE_LIMITS = {
+    "hip": 200.0, "knee": 200.0, "ankle": 150.0, "foot": 30.0,
+    "spine1": 250.0, "spine2": 200.0, "spine3": 200.0, "neck": 60.0, "head": 30.0,
+    "collar": 80.0, "shoulder": 90.0, "elbow": 70.0, "wrist": 15.0,
+}
+
+
+@dataclass
+class Segment:
+    """One rigid segment: driven by body joint `joint`, child of segment `parent` (-1: the root)."""
+
+    name: str
+    joint: int
+    parent: int
+    offset: np.ndarray        # (3,) rest position of the joint relative to the parent's joint (model frame)
+    hull: np.ndarray          # (H, 3) convex hull vertices in the joint frame (posed geometry)
+    mass: float               # kg
+    com: np.ndarray           # (3,) centre of mass in the joint frame
+    inertia: np.ndarray       # (3, 3) about the centre of mass, joint frame
+    volume: float             # m^3 of body volume assigned to this segment
+    limits: np.ndarray | None  # (3, 2) radians per hinge axis (None for the root)
+    torque: float             # N m per axis (0 for the root)
+
+
+@dataclass
+class PhysicsBody:
+    """An articulated body ready to write as MJCF, with its starting state (the pose to hold)."""
+
+    segments: list[Segment]
+    q0: np.ndarray            # (S-1, 3) Euler XYZ angles of each non-root segment's joint (the pose)
+    root_pos: np.ndarray      # (3,) world position of the pelvis joint
+    root_quat: np.ndarray     # (4,) world orientation of the pelvis, w x y z
+    mesh_volume: float        # m^3 of the closed rest mesh
+    vertex_segment: np.ndarray  # (V,) segment index of each vertex
+    widened: list             # joint axes whose limit was widened to admit the pose (names)
+
+    @property
+    def mass(self) -> float:
+        return float(sum(s.mass for s in self.segments))
+
+    def segments_of(self, vertex_ids) -> list[int]:
+        """Segments holding at least 10% of these vertices (a body part's segments)."""
+        seg = self.vertex_segment[np.asarray(vertex_ids)]
+        counts = np.bincount(seg, minlength=len(self.segments))
+        return [int(i) for i in np.nonzero(counts >= max(1, 0.1 * len(seg)))[0]]
+
+
+def segment_of_joint(parents) -> np.ndarray:
+    """(J,) the body segment (0..21) each model joint belongs to: itself for the 22 body joints,
+    else its nearest body-joint ancestor."""
+    parents = np.asarray(parents)
+    out = np.arange(len(parents))
+    for j in range(len(parents)):
+        k = j
+        while k > NUM_BODY_JOINTS:
+            k = int(parents[k])
+        out[j] = k
+    return out
+
+
+def torque_limit(name: str, mass: float) -> float:
+    base = name.split("_", 1)[1] if name.startswith(("left_", "right_")) else name
+    return TORQUE_LIMITS[base] * mass / REFERENCE_MASS
+
+
+def build_body(model, params: dict, density: float = DENSITY) -> PhysicsBody:
+    """An articulated `PhysicsBody` of `model` (a `BodyModel`) posed by smplx-style `params` (one body)."""
+    import torch
+    from scipy.spatial import ConvexHull
+    from scipy.spatial.transform import Rotation
+
+    from interact.body.prior import joint_limits
+
+    if model.num_joints <= NUM_BODY_JOINTS:
+        raise InteractError(f"body model {model.name} has {model.num_joints} joints; the simulator needs the "
+                            f"{NUM_BODY_JOINTS + 1} SMPL body joints")
+    p = {k: torch.as_tensor(np.asarray(v), dtype=torch.float32).reshape(1, -1) for k, v in params.items()}
+    with torch.no_grad():
+        out = model(**p)
+        betas = p.get("betas")
+        shaped = model.shaped(betas, p.get("expression"))
+    verts = out.vertices[0].double().numpy()
+    joints = out.joints[0].double().numpy()
+    R = out.rotations[0].double().numpy()
+    local = out.rotmats[0].double().numpy()
+    v_rest = shaped.v_rest[0].double().numpy()
+    J_rest = shaped.J_rest[0].double().numpy()
+
+    seg_of = segment_of_joint(model.parents)
+    vertex_segment = seg_of[model.dominant_joint]
+    masses = _mass_properties(v_rest.astype(np.float32), np.asarray(model.faces), vertex_segment, density)
+    limits = joint_limits().double().numpy()
+    body_mass = sum(v[0] for k, v in masses.items() if k != "volume")
+
+    segments, q0, widened = [], [], []
+    for s, name in enumerate(SMPL_BODY_JOINTS):
+        ids = np.nonzero(vertex_segment == s)[0]
+        if len(ids) < 4:
+            raise InteractError(f"body model {model.name}: joint {name} drives only {len(ids)} vertices; "
+                                "its skinning weights cannot make a segment")
+        pts = (verts[ids] - joints[s]) @ R[s]          # posed vertices in the joint's frame
+        hull = pts[ConvexHull(pts).vertices]
+        mass, com, inertia, volume = masses.get(s, (0.0, None, None, 0.0))
+        if mass <= 0:
+            raise InteractError(f"body model {model.name}: segment {name} encloses no volume; the mesh must be closed")
+        parent = -1 if s == 0 else int(model.parents[s])
+        lim = None
+        if s > 0:
+            angles = Rotation.from_matrix(local[s]).as_euler("XYZ")
+            lim = limits[s - 1].copy()
+            for a in range(3):
+                if not lim[a, 0] <= angles[a] <= lim[a, 1]:
+                    widened.append(f"{name}_{'xyz'[a]}")
+                    lim[a] = (min(lim[a, 0], angles[a] - 1e-3), max(lim[a, 1], angles[a] + 1e-3))
+            q0.append(angles)
+        segments.append(Segment(
+            name=name, joint=s, parent=parent,
+            offset=J_rest[s] - (J_rest[parent] if parent >= 0 else 0.0), hull=hull,
+            mass=mass, com=com - J_rest[s], inertia=inertia, volume=volume, limits=lim,
+            torque=0.0 if s == 0 else torque_limit(name, body_mass)))
+    quat = Rotation.from_matrix(R[0]).as_quat()  # x y z w
+    return PhysicsBody(segments=segments, q0=np.asarray(q0), root_pos=joints[0],
+                       root_quat=np.array([quat[3], quat[0], quat[1], quat[2]]),
+                       mesh_volume=masses["volume"], vertex_segment=vertex_segment, widened=widened)
+
+
+def _mass_properties(v_rest: np.ndarray, faces: np.ndarray, vertex_segment: np.ndarray, density: float) -> dict:
+    """{segment: (mass, com (3,), inertia about com (3,3), volume)} and {"volume": mesh volume}, from
+    voxels inside the closed rest mesh, each given to its nearest vertex's segment. Cached per shape."""
+    h = hashlib.sha256(np.ascontiguousarray(v_rest).tobytes())
+    h.update(np.ascontiguousarray(faces).tobytes())
+    h.update(np.ascontiguousarray(vertex_segment).tobytes())
+    h.update(repr(density).encode())
+    return _mass_cached(h.hexdigest(), v_rest, faces, vertex_segment, density)
+
+
+_MASS_CACHE: dict = {}
+
+
+def _mass_cached(key, v_rest, faces, vertex_segment, density):
+    if key in _MASS_CACHE:
+        return _MASS_CACHE[key]
+    import open3d as o3d
+    import trimesh
+    from scipy.spatial import cKDTree
+
+    mesh = trimesh.Trimesh(v_rest, faces, process=False)
+    lo, hi = v_rest.min(0), v_rest.max(0)
+    axes = [np.arange(lo[a] + VOXEL / 2, hi[a], VOXEL) for a in range(3)]
+    grid = np.stack(np.meshgrid(*axes, indexing="ij"), -1).reshape(-1, 3).astype(np.float32)
+    rc = o3d.t.geometry.RaycastingScene()
+    rc.add_triangles(o3d.core.Tensor(v_rest.astype(np.float32)), o3d.core.Tensor(faces.astype(np.uint32)))
+    inside = rc.compute_occupancy(o3d.core.Tensor(grid)).numpy() > 0.5
+    pts = grid[inside].astype(np.float64)
+    seg = vertex_segment[cKDTree(v_rest).query(pts)[1]]
+    cell = VOXEL ** 3
+    out = {"volume": float(abs(mesh.volume))}
+    for s in np.unique(seg):
+        q = pts[seg == s]
+        m = density * cell * len(q)
+        com = q.mean(0)
+        r = q - com
+        inertia = density * cell * (np.eye(3) * (r * r).sum() - r.T @ r)
+        inertia += np.eye(3) * m * VOXEL ** 2 / 6.0   # each voxel's own inertia
+        out[int(s)] = (float(m), com, inertia, float(cell * len(q)))
+    # the voxel count misses or adds a thin skin: scale masses so the total is density x mesh volume
+    total = sum(v[3] for k, v in out.items() if k != "volume")
+    f = out["volume"] / total if total > 0 else 1.0
+    for k in list(out):
+        if k != "volume":
+            m, com, inertia, vol = out[k]
+            out[k] = (m * f, com, inertia * f, vol * f)
+    _MASS_CACHE[key] = out
+    return out

@@ -1,0 +1,121 @@
+"""The scene as static collision geometry for the simulator.
+
+Each object part becomes exact primitives where it has them, convex pieces where it does not:
+the floor a plane, walls and box solids boxes (axis-aligned in the object frame, or oriented),
+convex solids their hull, and anything else (a wheel, a boat's hull, a user mesh) a convex
+decomposition by CoACD, cached on disk by content hash beside the SDF grids
+(`$INTERACT_CACHE_DIR/convex`).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+DECOMPOSITION_VERSION = 1
+COACD_THRESHOLD = 0.05     # CoACD's concavity threshold (its default)
+_BOX_TOL = 0.01            # a solid within 1% of its box's volume is that box
+_CONVEX_TOL = 0.02         # ... within 2% of its hull's volume is convex
+
+
+@dataclass
+class SceneGeom:
+    """One static collision geometry, world frame."""
+
+    part: str                  # the scene part it belongs to ("bench.seat")
+    kind: str                  # "plane", "box" or "mesh" (a convex piece)
+    pos: np.ndarray            # (3,) centre (plane: a point on it)
+    quat: np.ndarray           # (4,) orientation w x y z
+    size: np.ndarray | None = None       # box half extents
+    vertices: np.ndarray | None = None   # convex piece, world frame (N, 3)
+
+
+def convex_cache_dir() -> Path:
+    """`$INTERACT_CACHE_DIR/convex` (default `~/.cache/interact/convex`), beside the SDF grids."""
+    from interact.scene.sdf import cache_dir
+
+    return cache_dir().parent / "convex"
+
+
+def scene_geoms(scene, region: np.ndarray | None = None, progress=None) -> list[SceneGeom]:
+    """Collision geometry of `scene` (a `Scene`); with `region` ((2,3) world bounds), only the
+    solids that reach into it (the floor always). `progress(message)` is told about decompositions."""
+    from scipy.spatial.transform import Rotation
+
+    out = []
+    for o in scene.objects:
+        R, t = o.rotation, o.position
+        if o.analytic == "plane":
+            z = float(o.params["height"]) + float(o.position[2])
+            part = next(iter(o.parts))
+            out.append(SceneGeom(part, "plane", np.array([t[0], t[1], z]), np.array([1.0, 0, 0, 0])))
+            continue
+        for part, solids in o.solids.items():
+            for solid in solids:
+                mesh = solid.mesh
+                lo, hi = _world_bounds(mesh.vertices, R, t)
+                if region is not None and (np.any(lo > region[1]) or np.any(hi < region[0])):
+                    continue
+                out.extend(_solid_geoms(part, mesh, solid.signed, R, t, o.analytic == "box", progress, Rotation))
+    return out
+
+
+def _world_bounds(vertices, R, t):
+    w = np.asarray(vertices) @ R.T + t
+    return w.min(0), w.max(0)
+
+
+def _quat(Rm, Rotation) -> np.ndarray:
+    x, y, z, w = Rotation.from_matrix(Rm).as_quat()
+    return np.array([w, x, y, z])
+
+
+def _solid_geoms(part, mesh, signed, R, t, is_box, progress, Rotation) -> list[SceneGeom]:
+    volume = abs(mesh.volume) if mesh.is_watertight else 0.0
+    lo, hi = mesh.bounds
+    if is_box or (volume > 0 and abs(np.prod(hi - lo) - volume) < _BOX_TOL * volume):
+        return [SceneGeom(part, "box", R @ ((lo + hi) / 2) + t, _quat(R, Rotation), size=(hi - lo) / 2)]
+    if volume > 0:
+        obb = mesh.bounding_box_oriented
+        if abs(obb.volume - volume) < _BOX_TOL * volume:
+            T = obb.primitive.transform
+            return [SceneGeom(part, "box", R @ T[:3, 3] + t, _quat(R @ T[:3, :3], Rotation),
+                              size=np.asarray(obb.primitive.extents) / 2)]
+        hull = mesh.convex_hull
+        if abs(hull.volume - volume) < _CONVEX_TOL * hull.volume:
+            return [_piece(part, np.asarray(hull.vertices), R, t)]
+    return [_piece(part, p, R, t) for p in decompose(mesh, signed, progress)]
+
+
+def _piece(part, vertices, R, t) -> SceneGeom:
+    return SceneGeom(part, "mesh", np.zeros(3), np.array([1.0, 0, 0, 0]), vertices=np.asarray(vertices) @ R.T + t)
+
+
+def decompose(mesh, closed: bool = True, progress=None) -> list[np.ndarray]:
+    """Convex pieces (vertex arrays) of a mesh by CoACD, cached by the mesh's content."""
+    h = hashlib.sha256(f"coacd-v{DECOMPOSITION_VERSION}-{COACD_THRESHOLD}-{closed}".encode())
+    h.update(np.round(np.asarray(mesh.vertices, np.float64) * 1e6).astype(np.int64).tobytes())
+    h.update(np.asarray(mesh.faces, np.int64).tobytes())
+    path = convex_cache_dir() / f"{h.hexdigest()[:32]}.npz"
+    if path.is_file():
+        with np.load(path) as z:
+            return [z[k] for k in sorted(z.files, key=lambda k: int(k[1:]))]
+    import coacd
+
+    if progress:
+        progress(f"convex decomposition of a {len(mesh.faces)}-face solid (once; cached)")
+    coacd.set_log_level("error")
+    pieces = coacd.run_coacd(coacd.Mesh(np.asarray(mesh.vertices, np.float64), np.asarray(mesh.faces, np.int64)),
+                             threshold=COACD_THRESHOLD, preprocess_mode="off" if closed else "auto", seed=0)
+    out = [np.asarray(v, np.float64) for v, _ in pieces if len(v) >= 4]
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".npz")
+    os.close(fd)
+    np.savez(tmp, **{f"p{i}": v for i, v in enumerate(out)})
+    os.replace(tmp, path)
+    return out
