@@ -4,7 +4,8 @@
 
 Prints bodies/s for forward and forward+backward (gradient w.r.t. pose and translation, betas
 fixed as in the optimiser), batch 1/16/64/256, and the ratio interact/smplx measured in this run.
-Extra rows: zero posedirs (the default body's case) and the reduced vertex set (1,000 vertices).
+Extra rows: zero posedirs (the default body's case), the reduced vertex set (1,000 vertices), and
+a different shape per body (betas (B, 10), as when fitting many people; smplx gets the same betas).
 """
 
 from __future__ import annotations
@@ -108,9 +109,14 @@ def main(argv=None):
                 steps = [make_step(lambda p: ref(betas=ref_betas, **p), params, backward)]
                 steps += [make_step(lambda p, body=body: body(validate=False, **p), params, backward)
                           for _, body in variants]
-                ref_rate, *ours_rates = rates(steps, B, min_time)
-                for (label, _), r in zip(variants, ours_rates):
-                    print(f"{kind + ' ' + label:<22}{mode:<10}{B:>5}{ref_rate:>10.0f}{r:>10.0f}{r / ref_rate:>7.2f}x",
+                per_body = torch.randn(B, 10, generator=torch.Generator().manual_seed(1)) * 0.5
+                steps += [make_step(lambda p: ref(betas=per_body, **p), params, backward),
+                          make_step(lambda p: ours(validate=False, betas=per_body, **p), params, backward)]
+                ref_rate, *ours_rates, ref_each, ours_each = rates(steps, B, min_time)
+                rows = [(label, ref_rate, r) for (label, _), r in zip(variants, ours_rates)]
+                rows.append(("betas per body", ref_each, ours_each))
+                for label, ref_r, r in rows:
+                    print(f"{kind + ' ' + label:<22}{mode:<10}{B:>5}{ref_r:>10.0f}{r:>10.0f}{r / ref_r:>7.2f}x",
                           flush=True)
 
 

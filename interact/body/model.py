@@ -155,6 +155,36 @@ class BodyModel:
         return np.asarray(self.data.weights).argmax(1)
 
     @cached_property
+    def rest_planes(self) -> dict:
+        """The rest shape's linear model, laid out once: `template` (1, V) x3 coordinate planes,
+        `shapedirs`/`exprdirs` (K, V) x3, and the joints they regress to (`J_template` (1, J, 3),
+        `J_shapedirs`/`J_exprdirs` (K, J*3)). A shape is then three GEMMs, with no copies."""
+        out = {"template": tuple(self.v_template[None, :, c].contiguous() for c in range(3)),
+               "J_template": vertices_to_joints(self.J_regressor, self.v_template[None])}
+        for key in ("shapedirs", "exprdirs"):
+            d = getattr(self, key)
+            if d is None or d.shape[-1] == 0:
+                continue
+            d = d.permute(2, 0, 1)                                          # (K, V, 3)
+            out[key] = tuple(d[..., c].contiguous() for c in range(3))
+            out["J_" + key] = vertices_to_joints(self.J_regressor, d).reshape(d.shape[0], -1)
+        return out
+
+    @cached_property
+    def weights_t(self) -> torch.Tensor:
+        """(J, V) transposed skinning weights, contiguous."""
+        return self.weights.T.contiguous()
+
+    @cached_property
+    def posedirs_planes(self) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor] | None:
+        """Pose blend shapes as three coordinate planes, each (P, V): the layout skinning reads,
+        made once (a ShapedBody per batch of shapes then copies nothing)."""
+        if self.posedirs is None:
+            return None
+        P = _planar_posedirs(self.posedirs).reshape(self.posedirs.shape[0], 3, -1)
+        return tuple(P[:, c].contiguous() for c in range(3))
+
+    @cached_property
     def parts(self) -> dict[str, np.ndarray]:
         """Body-part vertex groups (see `interact.body.parts`), derived from weights and geometry."""
         from interact.body.parts import body_parts
@@ -252,6 +282,14 @@ class BodyModel:
         return out
 
 
+def _planar_posedirs(posedirs: torch.Tensor, vertex_ids: torch.Tensor | None = None) -> torch.Tensor:
+    """(P, V*3) pose blend shapes -> (P, 3*V'), coordinate-major, on `vertex_ids` (all if None)."""
+    P = posedirs.reshape(posedirs.shape[0], -1, 3)
+    if vertex_ids is not None:
+        P = P[:, vertex_ids]
+    return P.transpose(1, 2).reshape(P.shape[0], -1)
+
+
 class ShapedBody:
     """A body of fixed shape (betas, expression): the shaped template and rest joints are computed
     once. Optionally:
@@ -265,29 +303,20 @@ class ShapedBody:
         self.model = model
         dev = model.device
         self.vertex_ids = None if vertex_ids is None else torch.as_tensor(np.asarray(vertex_ids), dtype=torch.long, device=dev)
-        coeffs, dirs = [], []
-        if betas is not None and betas.shape[-1] > 0:
-            k = betas.shape[-1]
-            coeffs.append(betas)
-            dirs.append(model.shapedirs[:, :, :k])
-        if expression is not None and model.exprdirs is not None and expression.shape[-1] > 0:
-            e = expression.shape[-1]
-            coeffs.append(expression)
-            dirs.append(model.exprdirs[:, :, :e])
-        if coeffs:
-            c = torch.cat(coeffs, -1)
-            d = torch.cat(dirs, -1)
-            v_shaped = model.v_template + blend_shapes(c, d.reshape(-1, d.shape[-1]).T)
-        else:
-            v_shaped = model.v_template[None]
-        self.J_rest = vertices_to_joints(model.J_regressor, v_shaped)       # (1|B, J, 3)
+        planes = model.rest_planes
+        xs, J_rest = planes["template"], planes["J_template"]      # (1, V) x3 and (1, J, 3)
+        for coeffs, key in ((betas, "shapedirs"), (expression, "exprdirs")):
+            if coeffs is None or coeffs.shape[-1] == 0 or key not in planes:
+                continue
+            k = coeffs.shape[-1]
+            xs = tuple(torch.addmm(x, coeffs, d[:k]) for x, d in zip(xs, planes[key]))
+            J_rest = J_rest + blend_shapes(coeffs, planes["J_" + key][:k])
+        self.J_rest = J_rest                                               # (1|B, J, 3)
         if self.vertex_ids is not None:
-            v_shaped = v_shaped[:, self.vertex_ids]
-        self.v_rest = v_shaped                                             # (1|B, V', 3)
-        self.x = v_shaped.transpose(1, 2).contiguous()                     # planar (1|B, 3, V')
-        self.xs = tuple(self.x[:, c].contiguous() for c in range(3))
+            xs = tuple(x[:, self.vertex_ids] for x in xs)
+        self.xs = xs                                                       # rest vertices, planar: (1|B, V') x3
         self.weights = model.weights if self.vertex_ids is None else model.weights[self.vertex_ids]
-        self.weights_t = self.weights.T.contiguous()
+        self.weights_t = model.weights_t if self.vertex_ids is None else self.weights.T.contiguous()
 
         self.frozen = {}
         self.frozen_joints = np.zeros(model.num_joints, dtype=bool)
@@ -300,28 +329,34 @@ class ShapedBody:
         self.posedirs = None     # 3 x (P_active, V'): pose blend shapes (per coordinate) of joints not frozen
         self.pose_offset = None  # (1, 3, V') constant pose blend shape of the frozen joints
         if model.posedirs is not None:
-            P = model.posedirs.reshape(model.posedirs.shape[0], -1, 3)
-            if self.vertex_ids is not None:
-                P = P[:, self.vertex_ids]
-            P = P.transpose(1, 2).reshape(P.shape[0], -1)
             active = np.repeat(~self.frozen_joints[1:], 9)
             self.active_features = torch.as_tensor(np.nonzero(active)[0], device=dev)
-            if self.frozen:
-                fixed = torch.as_tensor(np.nonzero(~active)[0], device=dev)
-                rot = axis_angle_to_matrix(model.full_pose(self.frozen, 1))
-                self.pose_offset = (pose_features(rot)[:, fixed] @ P[fixed]).reshape(1, 3, -1)
-            if len(self.active_features) > 0:
-                Pa = P[self.active_features].reshape(len(self.active_features), 3, -1)
-                self.posedirs = tuple(Pa[:, c].contiguous() for c in range(3))
+            if self.vertex_ids is None and not self.frozen:  # the whole body, every joint: laid out once per model
+                self.posedirs = model.posedirs_planes
+            else:
+                P = _planar_posedirs(model.posedirs, self.vertex_ids)
+                if self.frozen:
+                    fixed = torch.as_tensor(np.nonzero(~active)[0], device=dev)
+                    rot = axis_angle_to_matrix(model.full_pose(self.frozen, 1))
+                    self.pose_offset = (pose_features(rot)[:, fixed] @ P[fixed]).reshape(1, 3, -1)
+                if len(self.active_features) > 0:
+                    Pa = P[self.active_features].reshape(len(self.active_features), 3, -1)
+                    self.posedirs = tuple(Pa[:, c].contiguous() for c in range(3))
 
     @property
     def faces(self) -> np.ndarray:
         return self.model.faces
 
     @cached_property
+    def v_rest(self) -> torch.Tensor:
+        """(1|B, V', 3) rest vertices of this shape."""
+        return torch.stack(self.xs, -1)
+
+    @cached_property
     def basis(self) -> torch.Tensor:
         """Skinning basis of the shared rest shape (used when no pose blend shapes apply)."""
-        x = self.x if self.pose_offset is None else self.x + self.pose_offset
+        x = torch.stack(self.xs, 1)
+        x = x if self.pose_offset is None else x + self.pose_offset
         return skinning_basis(self.weights, x[0].T)
 
     def __call__(self, validate: bool = True, **params) -> BodyOutput:
@@ -334,7 +369,7 @@ class ShapedBody:
         sizes = [v.shape[0] for v in params.values() if v is not None]
         if transl is not None:
             sizes.append(transl.shape[0])
-        B = max(sizes + [self.x.shape[0], 1])
+        B = max(sizes + [self.xs[0].shape[0], 1])
         params.update({k: v.expand(B, -1) for k, v in self.frozen.items()})
         rotmats = axis_angle_to_matrix(self.model.full_pose(params, B))
         return self.pose_rotmats(rotmats, transl)
@@ -344,7 +379,7 @@ class ShapedBody:
         B = rotmats.shape[0]
         J_rest = self.J_rest.expand(B, -1, -1)
         joints, R_world, A = self.model.chain(rotmats, J_rest)
-        if self.posedirs is None and self.x.shape[0] == 1:
+        if self.posedirs is None and self.xs[0].shape[0] == 1:
             verts = skin_shared(self.basis, A)  # rest shape shared by the batch: one GEMM
         else:
             xs = self.xs
