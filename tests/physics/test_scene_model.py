@@ -1,0 +1,35 @@
+"""Scene solids become exact primitives where they are boxes, CoACD pieces where not (cached)."""
+
+import numpy as np
+import trimesh
+
+from interact.physics.scene_model import decompose, scene_geoms
+
+
+def test_bench_is_a_plane_and_exact_boxes(scenes):
+    geoms = scene_geoms(scenes["bench"])
+    kinds = [g.kind for g in geoms]
+    assert kinds.count("plane") == 1 and set(kinds) == {"plane", "box"}
+    seat = [g for g in geoms if g.part == "bench.seat"]
+    assert len(seat) == 1
+    top = seat[0].pos[2] + seat[0].size[2]
+    assert abs(top - 0.45) < 1e-6                 # the seat's top face where the bench puts it
+
+
+def test_region_keeps_only_nearby_solids(scenes):
+    far = np.array([[10.0, 10.0, 0.0], [11.0, 11.0, 1.0]])
+    assert [g.kind for g in scene_geoms(scenes["bench"], far)] == ["plane"]
+
+
+def test_a_torus_is_decomposed_once_then_read_from_the_cache(monkeypatch):
+    ring = trimesh.creation.torus(0.3, 0.05, major_sections=24, minor_sections=8)
+    pieces = decompose(ring)
+    assert len(pieces) >= 4                       # a ring is not convex
+    hull_volume = sum(trimesh.convex.convex_hull(p).volume for p in pieces)
+    assert ring.volume <= 1.02 * hull_volume < 1.5 * ring.volume
+    assert all(np.linalg.norm(p[:, :2], axis=1).min() > 0.2 for p in pieces)   # the hole stays open
+    import coacd
+
+    monkeypatch.setattr(coacd, "run_coacd", None)  # a second call must not decompose again
+    again = decompose(ring)
+    assert len(again) == len(pieces) and all(np.allclose(a, b) for a, b in zip(again, pieces))
