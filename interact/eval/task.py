@@ -29,7 +29,7 @@ def code_digest() -> str:
 
         root = Path(interact.__file__).resolve().parent
         h = hashlib.sha256()
-        files = sorted(root.rglob("*.py")) + sorted((root.parent / "configs").glob("*.yaml"))
+        files = sorted(root.rglob("*.py")) + sorted(interact.CONFIG_DIR.glob("*.yaml"))
         for f in files:
             try:
                 h.update(str(f.relative_to(root.parent)).encode())

@@ -7,9 +7,8 @@ from pathlib import Path
 
 import yaml
 
+from interact import CONFIG_DIR
 from interact.errors import InteractError
-
-CONFIG_DIR = Path(__file__).resolve().parents[2] / "configs"
 
 
 @dataclass
