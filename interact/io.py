@@ -20,8 +20,7 @@ def atomic_folder(out: str | Path, overwrite: bool = False):
     out = Path(out)
     if out.exists() and not overwrite:
         raise InteractError(f"{out} already exists; pass --overwrite (overwrite=True) or choose another --out")
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.tmp-", dir=out.parent))
+    tmp = _temporary_beside(out)
     try:
         yield tmp
         if out.exists():
@@ -34,6 +33,25 @@ def atomic_folder(out: str | Path, overwrite: bool = False):
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
+
+
+def check_writable(out: str | Path, overwrite: bool = False) -> None:
+    """Fail early, with one line, when `out` cannot be written as a folder (exists without
+    `overwrite`, or its parent cannot be created or written)."""
+    out = Path(out)
+    if out.exists() and not overwrite:
+        raise InteractError(f"{out} already exists; pass --overwrite or choose another --out")
+    shutil.rmtree(_temporary_beside(out))
+
+
+def _temporary_beside(out: Path) -> Path:
+    """A new hidden temporary folder in `out`'s parent (created if missing)."""
+    try:
+        out.parent.mkdir(parents=True, exist_ok=True)
+        return Path(tempfile.mkdtemp(prefix=f".{out.name}.tmp-", dir=out.parent))
+    except OSError as exc:
+        raise InteractError(f"cannot write {out}: {exc.strerror or exc} in {out.parent}; "
+                            "choose an --out in a folder you can write") from None
 
 
 def jsonable(x):

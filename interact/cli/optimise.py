@@ -30,14 +30,13 @@ def run(args: argparse.Namespace) -> int:
     import sys
     from pathlib import Path
 
-    from interact.errors import InteractError
+    from interact.io import check_writable
     from interact.optim.run import optimise
     from interact.result import RESULT_FILES
     from interact.viz.preview import draw_preview
 
     out = Path(args.out)
-    if out.exists() and not args.overwrite:  # fail before any work
-        raise InteractError(f"{out} already exists; pass --overwrite or choose another --out")
+    check_writable(out, args.overwrite)  # fail before any work
     result = optimise(args.text, args.scene, body=args.body, config=args.config, device=args.device, seed=args.seed,
                       candidates=args.candidates, iters=args.iters, top_k=args.top_k,
                       progress=not args.quiet and sys.stderr.isatty(), gender=args.gender)

@@ -75,7 +75,11 @@ def evaluate(suite, out, workers: int | None = None, backend: str = "local", add
         workers = os.cpu_count() or 1
     out = Path(out)
     sdir = out / "samples"
-    sdir.mkdir(parents=True, exist_ok=True)
+    try:
+        sdir.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise InteractError(f"cannot write {out}: {exc.strerror or exc}; choose an --out in a folder you can "
+                            "write") from None
     clean_partials(sdir)
     done = finished_records(out, samples, retry_failed, match_key=run)   # a report-only run reports what is there
     todo = [s for s in samples if s.id not in done]

@@ -116,7 +116,11 @@ def optimise(text: str, scene, body=None, config: OptimConfig | str | None = Non
             raise InteractError("--candidates must be at least 1")
         cfg.candidates = candidates
     if top_k is not None:
+        if top_k < 1:
+            raise InteractError("--top-k must be at least 1")
         cfg.top_k = top_k
+    if iters is not None and iters < 1:
+        raise InteractError(f"--iters must be at least 1 (got {iters})")
     if iters is not None:  # scale every stage to this total
         total = sum(s.iters for s in cfg.stages)
         for s in cfg.stages:

@@ -3,6 +3,7 @@
 import json
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -77,14 +78,19 @@ def test_deterministic_for_a_seed():
     (["--text", "sitting", "--scene", "no_such_scene"], "no_such_scene"),
     (["--text", "sitting", "--scene", "bench", "--body", "/nonexistent/model.npz"], "not found"),
     (["--text", "riding a horse", "--scene", "bench"], "can satisfy"),
+    (["--text", "sitting", "--scene", "bench", "--iters", "-5"], "--iters must be at least 1"),
+    (["--text", "sitting", "--scene", "bench", "--candidates", "0"], "--candidates must be at least 1"),
+    (["--text", "sitting", "--scene", "bench", "--top-k", "0"], "--top-k must be at least 1"),
+    (["--text", "sitting", "--scene", "bench", "--out", "/proc/interact-out"], "cannot write"),
 ])
 def test_cli_bad_input(tmp_path, args, pattern):
-    out = tmp_path / "out"
-    proc = subprocess.run([sys.executable, "-m", "interact", "optimise", *args, "--out", str(out), "--quiet"],
+    out = Path(args[args.index("--out") + 1]) if "--out" in args else tmp_path / "out"
+    args = args if "--out" in args else [*args, "--out", str(out)]
+    proc = subprocess.run([sys.executable, "-m", "interact", "optimise", *args, "--quiet"],
                           capture_output=True, text=True, timeout=300)
-    assert proc.returncode != 0
-    lines = [l for l in proc.stderr.strip().splitlines() if l.startswith("interact: error")]
-    assert len(lines) == 1 and pattern in lines[0], proc.stderr
+    assert proc.returncode == 2, proc.stderr
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("interact: error") and pattern in lines[0], proc.stderr
     assert not out.exists()
 
 
