@@ -14,7 +14,8 @@ import numpy as np
 from interact import measure
 
 METRICS = ("non_collision", "contact", "near_contact", "requested_contact_accuracy", "penetration_max",
-           "penetration_mean", "self_penetration", "text_score")
+           "penetration_mean", "self_penetration", "text_score", "physical_stability", "root_displacement",
+           "support_share")
 DIVERSITY_K = (20, 50)
 POSE_KEYS = ("body_pose", "left_hand_pose", "right_hand_pose")
 
@@ -48,6 +49,14 @@ DEFINITIONS = f"""\
 - **Self-penetration** (interact's own): the largest overlap between the capsules laid along the
   body's limbs and trunk (`interact.body.self_contact`; segments one joint apart are not compared),
   averaged over samples; shown in cm.
+- **Physical stability** (interact's own; `interact.physics`): the body is simulated in MuJoCo
+  holding its pose with human-strength joints under gravity for 2 s; the fraction of samples whose
+  root (pelvis) moves less than 5 cm and that do not fall (pelvis down more than 15 cm, head more
+  than 30 cm, or the trunk turned more than 45 degrees). **Displacement**: the root's displacement
+  after 2 s, averaged over samples (cm). **Support share**: the vertical contact force on the
+  object parts the prompt names as a share of the body's weight (last 0.5 s), averaged over
+  samples that name a part; 1 = the requested supports carry the whole body. A sample whose
+  simulation failed is left out of these three.
 - **Check pass rate**: the fraction of samples whose suite checks all pass (geometry, not the
   score; a prompt without suite checks passes when the optimiser's own verification, i.e. its
   requested relations, posecodes and the non-collision bar, holds in full). A failed sample
@@ -148,7 +157,8 @@ def write_report(out, suite, samples, records: dict, run_info: dict | None = Non
 
 CSV_COLUMNS = ["id", "scene", "text", "sample", "seed", "status", "passed", "checks_passed", "checks_total",
                "failed_checks", "non_collision", "contact", "near_contact", "requested_contact_accuracy", "penetration_max",
-               "penetration_mean", "self_penetration", "text_score", "verified", "caption", "time_s", "optimise_s", "error"]
+               "penetration_mean", "self_penetration", "text_score", "physical_stability", "root_displacement",
+               "support_share", "verified", "caption", "time_s", "optimise_s", "error"]
 
 
 def _write_csv(path: Path, records: list[dict]) -> None:
@@ -185,12 +195,15 @@ def _row(name: str, a: dict) -> str:
             f"{_cell(a['contact'], 2)} | {_cell(a['near_contact'], 2)} | {_cell(a['requested_contact_accuracy'], 2)} | "
             f"{_cell(a['penetration_max'], 2, 100)} | {_cell(a['penetration_mean'], 2, 100)} | "
             f"{_cell(a.get('self_penetration'), 2, 100)} | "
-            f"{_cell(a['text_score'], 3)} | {_cell(a['time_per_sample_s'], 1)} |")
+            f"{_cell(a['text_score'], 3)} | {_cell(a.get('physical_stability'), 2)} | "
+            f"{_cell(a.get('root_displacement'), 1, 100)} | {_cell(a.get('support_share'), 2)} | "
+            f"{_cell(a['time_per_sample_s'], 1)} |")
 
 
 HEADER = ("| | samples | errors | pass rate | non-collision | contact | near contact | req. contact acc. | "
-          "pen. max (cm) | pen. mean (cm) | self-pen. (cm) | text score | s / sample |\n"
-          "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+          "pen. max (cm) | pen. mean (cm) | self-pen. (cm) | text score | stable | displ. (cm) | support | "
+          "s / sample |\n"
+          "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
 
 
 def _markdown(summary: dict, prompts: list[dict], records: list[dict], grid: bool) -> str:

@@ -93,6 +93,11 @@ def evaluate_sample(sample: dict, draw=None) -> dict:
         cfg = OptimConfig.from_dict(sample["config"])
         n_grids = len(scene.sdf_stats)
         result = optimise(sample["text"], scene, body=body, config=cfg, seed=sample["seed"])
+        t = time.perf_counter()
+        from interact.physics.stability import evaluate_physics
+
+        physics = evaluate_physics(result, rerank_first=cfg.physics)   # --physics re-ranks the result first
+        timings["physics"] = time.perf_counter() - t
         record["timings_optimise"] = {k: round(float(v), 4) for k, v in result.timings.items()}
         t = time.perf_counter()
         record["checks"] = _run_checks(sample["checks"], result)
@@ -107,6 +112,8 @@ def evaluate_sample(sample: dict, draw=None) -> dict:
         sdf = np.asarray(scene.sdf(result.vertices))
         record["metrics"]["near_contact"] = float(np.any(sdf <= NEAR_CONTACT))
         record["metrics"]["min_sdf"] = float(sdf.min())
+        record["metrics"].update(physics.pop("metrics"))
+        record["physics"] = physics
         record["verification"] = {"checks_passed": best["checks_passed"], "checks_total": best["checks_total"],
                                   "relations": best["relations"], "posecodes": best["posecodes"]}
         record["caption"] = result.caption

@@ -49,6 +49,7 @@ class OptimConfig:
     penetration_margin: float = 0.004   # keep vertices this far outside surfaces
     threads: int = 1                    # torch CPU threads while solving (small ops: 1 is fastest here)
     alignment_copies: int = 2           # noisy copies the pose encoder's score is averaged over
+    physics: bool = False               # re-rank the final candidates by a MuJoCo stability check (interact.physics)
     stages: list[Stage] = field(default_factory=lambda: [
         Stage("place", 40, 0.04, vertices=600),
         Stage("pose", 60, 0.02, vertices=1500, keep=6, hands="fingertips"),
