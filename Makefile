@@ -17,7 +17,7 @@ demo: $(STAMP)
 		--scene piano_room --out $(OUT) --overwrite
 
 test: $(STAMP)
-	$(PY) -m pytest -q
+	INTERACT_REQUIRE_WINDOW=1 $(PY) -m pytest -q
 
 bench: $(STAMP)
 	$(PY) benchmarks/run_all.py

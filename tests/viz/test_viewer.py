@@ -39,12 +39,21 @@ def _free_display() -> int:
     raise RuntimeError("no free X display number")
 
 
+def _no_window(reason: str):
+    """Skip the window tests, or fail where a window must exist (`make test` sets
+    INTERACT_REQUIRE_WINDOW=1: its set-up installs Xvfb, so a missing one is a defect there)."""
+    if os.environ.get("INTERACT_REQUIRE_WINDOW") == "1":
+        pytest.fail(f"window tests cannot run: {reason}; INTERACT_REQUIRE_WINDOW=1 says they must")
+    pytest.skip(f"window tests NOT run: {reason}")
+
+
 @pytest.fixture(scope="module")
 def display(tmp_path_factory):
-    """A private Xvfb server: its DISPLAY string. Skips when Xvfb or xdotool cannot run."""
+    """A private Xvfb server: its DISPLAY string. Skips (or fails, see `_no_window`) when Xvfb or
+    xdotool cannot run."""
     exe, xdo = shutil.which("Xvfb"), shutil.which("xdotool")
     if exe is None or xdo is None:
-        pytest.skip("Xvfb and xdotool are needed for the window tests (tools/setup.sh installs xvfb, xdotool)")
+        _no_window("Xvfb and xdotool are needed (tools/setup.sh installs xvfb, xdotool)")
     proc = None
     for _ in range(3):  # another process may take the same number between the check and the start
         n = _free_display()
@@ -59,7 +68,7 @@ def display(tmp_path_factory):
         proc.wait()
         proc = None
     if proc is None:
-        pytest.skip("Xvfb could not start a server here (tried three display numbers)")
+        _no_window("Xvfb could not start a server here (tried three display numbers)")
     yield f":{n}"
     proc.terminate()
     try:
