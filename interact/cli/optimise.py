@@ -23,6 +23,9 @@ def register(sub) -> None:
     p.add_argument("--overwrite", action="store_true", help="replace OUT if it exists")
     p.add_argument("--no-picture", action="store_true", help="skip preview.png")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument("--physics", action="store_true", help="re-rank the final candidates by a MuJoCo stability check "
+                                                         "so the top one stays put (as `physics: true` in a preset); "
+                                                         "writes simulation.json and simulation.npz")
     p.set_defaults(func=run)
 
 
@@ -42,7 +45,12 @@ def run(args: argparse.Namespace) -> int:
                       progress=not args.quiet and sys.stderr.isatty(), gender=args.gender)
     for w in result.warnings:
         print(f"interact: warning: {w}", file=sys.stderr)
-    result.save(out, overwrite=args.overwrite, draw=None if args.no_picture else draw_preview)
+    draw = None if args.no_picture else draw_preview
+    if args.physics or result.config.physics:
+        from interact.cli.simulate import physics_stage
+
+        draw = physics_stage(result, draw)
+    result.save(out, overwrite=args.overwrite, draw=draw)
     print(result.summary())
     print(f"wrote      {out}/ ({', '.join(f for f in RESULT_FILES if (out / f).exists())})")
     return 0
