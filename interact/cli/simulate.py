@@ -183,3 +183,27 @@ def _render_frames(sim, scene, body, size, step: int):
                                target=target)
             images.append(Image.open(png).convert("RGB"))
     return images
+
+
+def physics_stage(result, draw=None):
+    """`interact optimise --physics`: re-rank `result` by stability (printing what changed) and
+    return a `draw(result, folder)` that also writes the chosen body's simulation.json / .npz."""
+    from interact.physics.stability import rerank
+
+    t0 = time.perf_counter()
+    info = rerank(result)
+    sim = info.pop("simulation")
+    sim.report["rerank"] = info
+    sim.report["timings"]["rerank"] = round(time.perf_counter() - t0, 3)
+    verdict = "stays put" if info["stable"] else "moves (no candidate with as many checks stays put)"
+    change = f"candidate {info['after']} replaces {info['before']}" if info["changed"] else f"candidate {info['after']} kept"
+    print(f"physics    {change}: {verdict}, root moved {100 * sim.report['root_displacement_m']:.1f} cm "
+          f"({len(info['tried'])} simulated, {time.perf_counter() - t0:.1f} s)", file=sys.stderr)
+
+    def draw_all(res, folder: Path) -> None:
+        if draw is not None:
+            draw(res, folder)
+        write_npz(folder / "simulation.npz", sim, res.body)
+        _atomic_write(folder / "simulation.json", json.dumps(sim.report, indent=2).encode())
+
+    return draw_all
