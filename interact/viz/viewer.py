@@ -6,8 +6,8 @@
 Keys (`KEYS`, printed by `h`): n/p next/previous candidate (by rank), c contacts, x penetration
 heat map, k skeleton, o object parts, s screenshot, r reset view, h help, q quit.
 
-The colouring, framing and scoring helpers (`heat_colours`, `skeleton`, `joint_balls`,
-`frame_points`, `candidate_scores`) are plain numpy so they can be used and tested without a window.
+What it draws lives in `overlays` (colours, heat map, skeleton, framing) and what it says in
+`scores` (a candidate's measured scores, console line, title): plain numpy, testable without a window.
 """
 
 from __future__ import annotations
@@ -18,11 +18,14 @@ from pathlib import Path
 
 import numpy as np
 
-from interact import measure
 from interact.errors import InteractError
 from interact.result import ResultFolder
+from interact.viz.overlays import (BACKGROUND, BODY_RGB, BONE_RGB, CONTACT_RGB, FLOOR_PARTS_RGB, FLOOR_RGB, FOV_DEG,
+                                   HEAT_SCALE, JOINT_RGB, PALETTE, PART_RGB, SCENE_RGB, colour_name, direction,
+                                   flat_mesh, floor_patch, frame_points, heat_colours, joint_balls, skeleton,
+                                   wireframe)
+from interact.viz.scores import CONTACT_RADIUS, candidate_scores, format_scores, format_title
 
-CONTACT_RADIUS = measure.CONTACT_TOLERANCE   # metres: vertices this near an object show as contacts
 
 KEYS = (
     ("n", "next candidate (in rank order; scores in the title and here)"),
@@ -37,101 +40,6 @@ KEYS = (
     ("h", "this help"),
     ("q", "quit"),
 )
-HEAT_SCALE = 0.03          # metres of depth that reach full red
-
-BODY_RGB = (0.90, 0.55, 0.35)
-BODY_GREY = (0.80, 0.80, 0.80)     # the body under the heat map
-CONTACT_RGB = (0.10, 0.78, 0.22)
-PART_RGB = (0.35, 0.65, 0.95)      # requested object parts
-SCENE_RGB = (0.72, 0.72, 0.75)
-FLOOR_RGB = (0.86, 0.86, 0.86)
-BONE_RGB = (0.10, 0.10, 0.12)
-JOINT_RGB = (0.85, 0.10, 0.10)
-PALETTE = ((0.12, 0.47, 0.71), (0.84, 0.15, 0.16), (0.58, 0.40, 0.74), (0.55, 0.34, 0.29),
-           (0.89, 0.47, 0.76), (0.74, 0.74, 0.13), (0.09, 0.75, 0.81), (0.40, 0.40, 0.40),
-           (0.99, 0.75, 0.44), (0.65, 0.81, 0.89))
-FLOOR_PARTS_RGB = (0.93, 0.90, 0.80)
-BACKGROUND = (1.0, 1.0, 1.0)
-FOV_DEG = 40.0
-
-
-# ---------------------------------------------------------------------------------- numpy helpers
-def heat_colours(depth: np.ndarray, base=BODY_GREY, scale: float = HEAT_SCALE) -> np.ndarray:
-    """(V,3) colours: `base` outside, yellow (just inside) to red (`scale` deep or more) inside."""
-    out = np.tile(np.asarray(base, np.float64), (len(depth), 1))
-    inside = depth > 0
-    t = np.clip(depth[inside] / scale, 0.0, 1.0)[:, None]
-    out[inside] = (1 - t) * np.array([1.0, 0.80, 0.0]) + t * np.array([0.80, 0.0, 0.0])
-    return out
-
-
-def skeleton(joints: np.ndarray, parents) -> tuple[np.ndarray, np.ndarray]:
-    """Bones as (E,2) joint index pairs (child, parent) for every joint with a parent."""
-    parents = np.asarray(parents)
-    child = np.nonzero(parents >= 0)[0]
-    return joints, np.stack([child, parents[child]], axis=1)
-
-
-def joint_balls(joints: np.ndarray, radius: float = 0.018, hand_radius: float = 0.007):
-    """One mesh of small spheres at the joints, (vertices, faces); hand joints (index >= 22) smaller."""
-    import trimesh
-
-    ball = trimesh.creation.icosphere(subdivisions=1, radius=1.0)
-    r = np.where(np.arange(len(joints)) >= 22, hand_radius, radius)
-    verts = (ball.vertices[None] * r[:, None, None] + joints[:, None]).reshape(-1, 3)
-    faces = (ball.faces[None] + len(ball.vertices) * np.arange(len(joints))[:, None, None]).reshape(-1, 3)
-    return verts, faces
-
-
-def candidate_scores(data: ResultFolder, i: int, vertices: np.ndarray, sdf: np.ndarray | None = None) -> dict:
-    """Scores of candidate `i` measured on its posed vertices (the metrics' definitions), plus the
-    optimiser's saved total and checks. `sdf`: the scene SDF at `vertices`, if already known."""
-    d = data.scene.sdf(vertices) if sdf is None else sdf
-    pen = measure.penetration(d)
-    names = set(data.scene.part_names())
-    rels = []
-    for r in data.relations:
-        if r["object_part"] not in names:
-            continue
-        dist = measure.relation_distance_sided(data.scene, data.body.parts, vertices, r["body_part"], r["object_part"])
-        rels.append({**r, "distance": dist, "holds": dist <= measure.CONTACT_TOLERANCE})
-    return {
-        "candidate": i,
-        "rank": data.order.index(i) + 1,
-        "count": data.count,
-        "total": None if data.totals is None else float(data.totals[i]),
-        "checks_passed": None if data.checks_passed is None else int(data.checks_passed[i]),
-        "non_collision": measure.non_collision(d),
-        "penetration_max": pen["max"],
-        "contact_vertices": int((d <= CONTACT_RADIUS).sum()),
-        "relations": rels,
-    }
-
-
-def format_scores(s: dict) -> str:
-    """One console line for a candidate's scores."""
-    head = f"candidate {s['candidate']}  rank {s['rank']}/{s['count']}"
-    if s["total"] is not None:
-        head += f"  total {s['total']:.3f}"
-    if s["checks_passed"] is not None:
-        head += f"  checks {s['checks_passed']}"
-    head += f"  non-collision {s['non_collision']:.3f}  max penetration {100 * s['penetration_max']:.1f} cm"
-    rels = "  ".join(f"{r['body_part']}->{r['object_part']} {100 * r['distance']:.1f} cm "
-                     f"{'ok' if r['holds'] else 'MISS'}" for r in s["relations"])
-    return head + ("  |  " + rels if rels else "")
-
-
-def format_title(s: dict, prompt: str) -> str:
-    bits = [f"candidate {s['candidate']} ({s['rank']}/{s['count']})"]
-    if s["total"] is not None:
-        bits.append(f"total {s['total']:.3f}")
-    if s["relations"]:
-        bits.append(f"contacts {sum(r['holds'] for r in s['relations'])}/{len(s['relations'])}")
-    bits.append(f"non-collision {s['non_collision']:.3f}")
-    bits.append(f"pen {100 * s['penetration_max']:.1f} cm")
-    return "interact view - " + (f"{prompt} - " if prompt else "") + " | ".join(bits)
-
-
 def help_text() -> str:
     return "keys:\n" + "\n".join(f"  {k}  {what}" for k, what in KEYS)
 
@@ -211,12 +119,12 @@ class Viewer:
                     continue
                 v, f = np.asarray(mesh.vertices, np.float64), np.asarray(mesh.faces)
                 if obj.type == "floor":
-                    v, f = _floor_patch(mesh, lo, hi)
+                    v, f = floor_patch(mesh, lo, hi)
                     self._part_base[name] = (FLOOR_RGB, FLOOR_PARTS_RGB)
                 else:
                     self._part_base[name] = (SCENE_RGB, PALETTE[k % len(PALETTE)])
                     k += 1
-                self._scene_geoms[name] = _flat_mesh(v, f)
+                self._scene_geoms[name] = flat_mesh(v, f)
                 self._part_vf[name] = (v, f)
         self.body_mesh = o3d.geometry.TriangleMesh(o3d.utility.Vector3dVector(verts.astype(np.float64)),
                                                    o3d.utility.Vector3iVector(np.asarray(data.body.faces, np.int32)))
@@ -236,13 +144,13 @@ class Viewer:
         walls = [o for o in scene.objects if o.type == "wall"]
         choice = None
         for da, el in ((35, 20), (-35, 20), (0, 15), (90, 15), (-90, 15), (145, 25), (-145, 25), (180, 15), (0, 70)):
-            back = _direction(front + da, el)
+            back = direction(front + da, el)
             pts = centre + back * np.linspace(0.35, 3.0, 24)[:, None]
             if not any((scene.part_sdf(o.name, pts) < 0).any() for o in solid):
                 choice = (front + da, el)
                 break
         choice = choice or (front + 35, 20)
-        pts = centre + _direction(*choice) * np.linspace(0.35, 6.0, 48)[:, None]
+        pts = centre + direction(*choice) * np.linspace(0.35, 6.0, 48)[:, None]
         self._hidden_walls = [o.name for o in walls if (scene.part_sdf(o.name, pts) < 0).any()]
         if self._hidden_walls:
             self._say(f"not drawn (between the camera and the body): {', '.join(self._hidden_walls)}")
@@ -290,7 +198,7 @@ class Viewer:
         """Heat map on the body; the scene turns to wireframe so what is inside it shows."""
         self.show_penetration = not self.show_penetration
         if not self._scene_wires:  # built on first use: large scene meshes take a moment
-            self._scene_wires = {name: _wireframe(*vf) for name, vf in self._part_vf.items()}
+            self._scene_wires = {name: wireframe(*vf) for name, vf in self._part_vf.items()}
         solid, wire = self._scene_geoms.values(), self._scene_wires.values()
         for g in (solid if self.show_penetration else wire):
             self.vis.remove_geometry(g, reset_bounding_box=False)
@@ -321,7 +229,7 @@ class Viewer:
         self.show_parts = not self.show_parts
         self._recolour()
         if self.show_parts:
-            legend = ", ".join(f"{n} {_colour_name(self._part_base[n][1])}" for n in self._scene_geoms)
+            legend = ", ".join(f"{n} {colour_name(self._part_base[n][1])}" for n in self._scene_geoms)
             self._say(f"object parts on: {legend}")
         else:
             self._say("object parts off")
@@ -513,89 +421,3 @@ def check_display(keys: str = "", screenshot_after: float | None = None) -> None
         raise InteractError("no display to open a window on: set DISPLAY (none? run `Xvfb :99 -screen 0 "
                             "1280x1024x24 +extension GLX &` and DISPLAY=:99), or pass --screenshot-after SECONDS "
                             "for a picture without a window")
-
-
-# ---------------------------------------------------------------------------------- small helpers
-def frame_points(points: np.ndarray, view: tuple[float, float], aspect: float, fov_deg: float = FOV_DEG,
-                 margin: float = 1.2) -> np.ndarray:
-    """World-to-camera extrinsic (4,4, Open3D: x right, y down, z forward) looking at the centre of
-    `points` from (azimuth, elevation) degrees, just far enough that every point is in the frame
-    (`margin` leaves a border). `aspect`: width / height; `fov_deg`: the vertical field of view."""
-    back = _direction(*view)
-    world_up = np.array([0.0, 1.0, 0.0]) if view[1] > 80 else np.array([0.0, 0.0, 1.0])
-    right = np.cross(world_up, back)
-    right /= np.linalg.norm(right)
-    up = np.cross(back, right)
-    lo, hi = points.min(0), points.max(0)
-    centre = (lo + hi) / 2
-    rel = points - centre
-    tan_v = np.tan(np.radians(fov_deg) / 2) / margin
-    tan_h = tan_v * aspect
-    # a point at depth b toward the camera and offset x across is in frame when |x| <= tan * (dist - b)
-    dist = float(np.max(np.maximum(np.abs(rel @ right) / tan_h, np.abs(rel @ up) / tan_v) + rel @ back))
-    eye = centre + back * max(dist, 0.3)
-    rot = np.stack([right, -up, -back])
-    extrinsic = np.eye(4)
-    extrinsic[:3, :3] = rot
-    extrinsic[:3, 3] = -rot @ eye
-    return extrinsic
-
-
-def _direction(azimuth_deg: float, elevation_deg: float) -> np.ndarray:
-    """Unit vector from the target toward a camera at (azimuth from -Y toward +X, elevation)."""
-    a, e = np.radians(azimuth_deg), np.radians(elevation_deg)
-    return np.array([np.sin(a) * np.cos(e), -np.cos(a) * np.cos(e), np.sin(e)])
-
-
-def _flat_mesh(vertices: np.ndarray, faces: np.ndarray):
-    """An Open3D mesh with one vertex per face corner (flat-shaded boxes), unless it is large."""
-    import open3d as o3d
-
-    if len(faces) < 200_000:
-        vertices = vertices[faces.reshape(-1)]
-        faces = np.arange(len(vertices)).reshape(-1, 3)
-    mesh = o3d.geometry.TriangleMesh(o3d.utility.Vector3dVector(np.ascontiguousarray(vertices, np.float64)),
-                                     o3d.utility.Vector3iVector(np.ascontiguousarray(faces, np.int32)))
-    mesh.compute_vertex_normals()
-    return mesh
-
-
-def _wireframe(vertices: np.ndarray, faces: np.ndarray):
-    """The mesh's feature edges as a LineSet (edges between faces that are not coplanar, and
-    boundary edges): a box shows its 12 edges, not its triangle diagonals."""
-    import open3d as o3d
-
-    n = np.cross(vertices[faces[:, 1]] - vertices[faces[:, 0]], vertices[faces[:, 2]] - vertices[faces[:, 0]])
-    n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-12)
-    edges = np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]])
-    owner = np.tile(np.arange(len(faces)), 3)
-    key = np.sort(edges, axis=1)
-    uniq, inv, counts = np.unique(key, axis=0, return_inverse=True, return_counts=True)
-    inv = inv.reshape(-1)
-    first = np.full(len(uniq), -1)
-    last = np.full(len(uniq), -1)
-    first[inv[::-1]] = owner[::-1]
-    last[inv] = owner
-    crease = (counts != 2) | (np.einsum("ij,ij->i", n[first], n[last]) < 0.99)
-    lines = uniq[crease]
-    return o3d.geometry.LineSet(o3d.utility.Vector3dVector(np.ascontiguousarray(vertices, np.float64)),
-                                o3d.utility.Vector2iVector(np.ascontiguousarray(lines, np.int32)))
-
-
-def _floor_patch(mesh, lo: np.ndarray, hi: np.ndarray):
-    """The floor clipped to the region around the scene and the body (a scene floor may be huge)."""
-    import trimesh
-
-    b = mesh.bounds
-    x0, y0 = max(b[0, 0], lo[0]), max(b[0, 1], lo[1])
-    x1, y1 = min(b[1, 0], hi[0]), min(b[1, 1], hi[1])
-    if x1 <= x0 or y1 <= y0:
-        return np.asarray(mesh.vertices, np.float64), np.asarray(mesh.faces)
-    top = b[1, 2]
-    box = trimesh.creation.box(extents=(x1 - x0, y1 - y0, 0.02))
-    box.apply_translation(((x0 + x1) / 2, (y0 + y1) / 2, top - 0.01))
-    return np.asarray(box.vertices, np.float64), np.asarray(box.faces)
-
-
-def _colour_name(rgb) -> str:
-    return "#" + "".join(f"{round(255 * c):02x}" for c in rgb)

@@ -366,7 +366,8 @@ def test_penetration_heat_map_greys_the_body(session):
 def test_sunken_body_shows_penetration(result, tmp_path):
     """Without a window: a result moved 6 cm down into the bench scores and colours as penetrating."""
     from interact.result import read_result
-    from interact.viz.viewer import candidate_scores, heat_colours
+    from interact.viz.overlays import heat_colours
+    from interact.viz.scores import candidate_scores
 
     arrays = dict(np.load(result / "result.npz"))
     for k in ("transl", "candidates_transl"):
@@ -383,7 +384,7 @@ def test_sunken_body_shows_penetration(result, tmp_path):
 
 
 def test_frame_points_keeps_every_point_in_view():
-    from interact.viz.viewer import frame_points
+    from interact.viz.overlays import frame_points
 
     rng = np.random.default_rng(0)
     pts = rng.normal(size=(500, 3)) * [0.3, 0.2, 0.8] + [1.0, -2.0, 0.9]
@@ -401,10 +402,10 @@ def test_frame_points_keeps_every_point_in_view():
 def test_wireframe_of_a_box_is_its_twelve_edges():
     import trimesh
 
-    from interact.viz.viewer import _wireframe
+    from interact.viz.overlays import wireframe
 
     box = trimesh.creation.box((1.0, 2.0, 3.0))
-    lines = np.asarray(_wireframe(np.asarray(box.vertices), np.asarray(box.faces)).lines)
+    lines = np.asarray(wireframe(np.asarray(box.vertices), np.asarray(box.faces)).lines)
     assert len(lines) == 12
 
 
