@@ -4,7 +4,7 @@ discovered affordances), declared affordances and the floor."""
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -12,13 +12,14 @@ import trimesh
 
 from interact.errors import InteractError
 from interact.scene.affordance import CONTACT_KINDS, POSTURES, Affordance, Contact
-from interact.scene.meshes import check_mesh_path, default_up, gltf_nodes, load_mesh, node_mesh, to_solids, up_rotation
+from interact.scene.meshes import (check_mesh_path, clean, gltf_nodes, guess_scale, guess_up, load_mesh, node_mesh,
+                                   to_solids, up_rotation, walk_in)
 from interact.scene.sdf import DEFAULT_VOXEL, Solid
 from interact.scene.spec import LDict, line_of, where
 
 NAME_RE = re.compile(r"^[A-Za-z_][A-Za-z0-9_\-]*$")
 OBJECT_KEYS = {"name", "type", "mesh", "position", "yaw", "params", "scale", "up", "front", "parts",
-               "affordances", "sdf_voxel"}
+               "affordances", "sdf_voxel", "on_floor", "inside", "discover"}
 
 
 def rot_z(yaw_deg: float) -> np.ndarray:
@@ -45,6 +46,25 @@ class SceneObject:
     analytic: str | None = None                 # "plane" (floor), "box" (wall) or None (grid)
     solids: dict[str, list[Solid]] = field(default_factory=dict, repr=False)
     sdf_voxel: float = DEFAULT_VOXEL
+    body: list[Solid] = field(default_factory=list, repr=False)   # the object's SDF solids (default: its parts')
+    inside: str = "closed"                      # how the SDF's inside is decided (interact.scene.sdf.INSIDE_METHODS)
+    classes: dict[str, str] = field(default_factory=dict)   # discovered part -> surface class (seat, counter, ...)
+    fronts: dict[str, tuple] = field(default_factory=dict)  # part -> (front, facing), world, where a part has its own
+    notes: list[str] = field(default_factory=list)          # what loading decided (units, up axis, floor, parts)
+    floor: float | None = None                  # world z of a standing floor found in the mesh (rooms)
+
+    def sdf_solids(self, keys=None) -> list[Solid]:
+        """The solids of the object's SDF (`keys` None), or of some of its parts."""
+        if keys is None and self.body:
+            return list(self.body)
+        return [s for k in (keys or list(self.solids)) for s in self.solids[k]]
+
+    def seen_from(self, part: str) -> "SceneObject":
+        """This object with the front and facing of `part` where the part has its own (a room's counter)."""
+        if part not in self.fronts:
+            return self
+        front, facing = self.fronts[part]
+        return replace(self, front=front, facing=facing)
 
     @property
     def rotation(self) -> np.ndarray:
@@ -133,31 +153,39 @@ def build_object(raw, path, base, TYPES, taken, pending=None) -> SceneObject:
         affs = [a.qualified(name) for a in otype.affordances_for(parts)]
         front_local, facing_local = np.array([0.0, 1.0, 0.0]), np.asarray(otype.facing, float)
         analytic, source = otype.analytic, None
+        extra = dict(inside=analytic or "closed")
     else:
         tname = "mesh"
         name = _object_name(raw, Path(str(raw.get("mesh", "mesh"))).stem, path, taken)
         params = {}
-        solids, local_normals = _mesh_parts(raw, name, path, base)
-        affs = []
-        f = _vec(raw.get("front"), 2, path, raw, "front", (0, 1))
-        if np.linalg.norm(f) < 1e-9:
-            raise InteractError(f"{where(path, raw, 'front')}: `front` must be a non-zero [x, y] vector")
-        front_local = np.array([f[0], f[1], 0.0]) / np.linalg.norm(f)
-        facing_local = front_local.copy()
+        m = _mesh_parts(raw, name, path, base)
+        solids, local_normals, affs = m["solids"], m["normals"], m["affordances"]
+        if raw.get("front") is not None or m["facing"] is None:
+            f = _vec(raw.get("front"), 2, path, raw, "front", (0, 1))
+            if np.linalg.norm(f) < 1e-9:
+                raise InteractError(f"{where(path, raw, 'front')}: `front` must be a non-zero [x, y] vector")
+            front_local = np.array([f[0], f[1], 0.0]) / np.linalg.norm(f)
+            facing_local = front_local.copy() if not m["walk_in"] else np.zeros(3)
+        else:
+            front_local = facing_local = m["facing"]
         analytic, source = None, str(raw.get("mesh")) if raw.get("mesh") else None
+        extra = dict(body=m["body"], inside=m["inside"], classes=m["classes"], notes=m["notes"],
+                     fronts={k: (np.round(R @ a, 12) + 0.0, np.round(R @ b, 12) + 0.0) for k, (a, b) in m["fronts"].items()},
+                     floor=None if m["floor"] is None else float(m["floor"] + position[2]))
     affs += _user_affordances(raw, name, path, solids, pending)
 
-    parts_world = {}
+    parts_world, display = {}, (m.get("display") or {}) if tname == "mesh" else {}
     for k, ss in solids.items():
-        m = trimesh.util.concatenate([s.mesh for s in ss]) if len(ss) > 1 else ss[0].mesh.copy()
-        m.apply_transform(_T(R, position))
-        parts_world[k] = m
+        pm = (display[k].copy() if k in display else
+              trimesh.util.concatenate([s.mesh for s in ss]) if len(ss) > 1 else ss[0].mesh.copy())
+        pm.apply_transform(_T(R, position))
+        parts_world[k] = pm
     normals = {k: (None if n is None else R @ (np.asarray(n, float) / np.linalg.norm(n)))
                for k, n in local_normals.items()}
     return SceneObject(name=name, type=tname, position=position, yaw=yaw, params=params,
                        front=np.round(R @ front_local, 12) + 0.0, facing=np.round(R @ facing_local, 12) + 0.0,
                        parts=parts_world, normals=normals,
-                       affordances=affs, source=source, analytic=analytic, solids=solids, sdf_voxel=voxel)
+                       affordances=affs, source=source, analytic=analytic, solids=solids, sdf_voxel=voxel, **extra)
 
 
 def floor_z(o: SceneObject) -> float:
@@ -184,16 +212,14 @@ def _object_name(raw, default, path, taken) -> str:
     return name
 
 
-def _mesh_parts(raw, name, path, base):
-    """Solids and normals of a user mesh object: `mesh:` (part `mesh`) and/or `parts:`."""
+def _mesh_parts(raw, name, path, base) -> dict:
+    """A user mesh object in its own frame: `mesh:` (part `mesh`) and/or `parts:`, placed (up axis,
+    units, on the floor) and, when it declares no parts, with parts and affordances discovered."""
     ctx = where(path, raw, "mesh")
-    scale = float(raw.get("scale", 1.0))
     main = None
     if raw.get("mesh"):
         main = check_mesh_path((base / str(raw["mesh"])).resolve() if not Path(str(raw["mesh"])).is_absolute()
                                else Path(str(raw["mesh"])), ctx)
-    up = raw.get("up") or (default_up(main) if main else "z")
-    T = np.diag([scale, scale, scale, 1.0]) @ up_rotation(up)
     meshes, normals, nodes, used = {}, {}, None, set()
     parts = raw.get("parts") or {}
     if not isinstance(parts, dict):
@@ -210,12 +236,12 @@ def _mesh_parts(raw, name, path, base):
             if main is None or main.suffix.lower() not in (".glb", ".gltf"):
                 raise InteractError(f"{pctx}: `node:` parts need `mesh:` to be a .glb/.gltf file")
             nodes = nodes if nodes is not None else gltf_nodes(main, ctx)
-            m, u = node_mesh(nodes, str(pspec["node"]), pctx)
+            pm, u = node_mesh(nodes, str(pspec["node"]), pctx)
             used |= u
         else:
             f = Path(str(pspec["file"]))
-            m = load_mesh(check_mesh_path(f if f.is_absolute() else (base / f).resolve(), pctx), pctx)
-        meshes[str(pname)] = m
+            pm = load_mesh(check_mesh_path(f if f.is_absolute() else (base / f).resolve(), pctx), pctx)
+        meshes[str(pname)] = pm
         normals[f"{name}.{pname}"] = (None if pspec.get("normal") is None
                                       else _vec(pspec.get("normal"), 3, path, pspec, "normal", (0, 0, 1)))
     if main is not None:
@@ -228,12 +254,84 @@ def _mesh_parts(raw, name, path, base):
         normals.setdefault(f"{name}.mesh", None)
     if not meshes:
         raise InteractError(f"{ctx}: mesh object {name!r} has no geometry (give `mesh:` or `parts:`)")
-    solids = {}
-    for pname, m in meshes.items():
-        m = m.copy()
-        m.apply_transform(T)
-        solids[f"{name}.{pname}"] = to_solids(m, f"{where(path, raw)}: {name}.{pname}")
-    return solids, normals
+    whole = trimesh.util.concatenate(list(meshes.values())) if len(meshes) > 1 else next(iter(meshes.values()))
+    T, notes = placement(raw, whole, main, name, path)
+    for k in meshes:
+        meshes[k] = meshes[k].copy()
+        meshes[k].apply_transform(T)
+    label = f"{where(path, raw)}: {name}"
+    inside = str(raw.get("inside", "auto"))
+    out = dict(normals=normals, affordances=[], facing=None, fronts={}, classes={}, floor=None, notes=notes,
+               walk_in=False)
+    discover_ok = raw.get("discover", not parts and not raw.get("affordances"))
+    if discover_ok and list(meshes) == ["mesh"]:
+        from interact.scene.discover import discover
+
+        whole = clean(meshes["mesh"])
+        out["walk_in"] = walk_in(whole)
+        body, out["inside"] = to_solids(whole, label, inside)
+        found = discover(whole, out["walk_in"])
+        solids, rest = {}, np.ones(len(whole.faces), bool)
+        for k, faces in found.parts.items():
+            rest[faces] = False
+            solids[f"{name}.{k}"] = [Solid(whole.submesh([faces], append=True), method="unsigned")]
+            normals[f"{name}.{k}"] = found.normals.get(k)
+        display = {k: ss[0].mesh for k, ss in solids.items()}
+        if rest.any():   # the rest of the mesh is part `mesh`; its SDF is the whole object's
+            solids[f"{name}.mesh"] = body
+            display[f"{name}.mesh"] = whole.submesh([np.flatnonzero(rest)], append=True) if found.parts else whole
+        else:
+            normals.pop(f"{name}.mesh", None)
+        out.update(solids=solids, body=body, display=display, facing=found.facing, floor=found.floor,
+                   affordances=[a.qualified(name) for a in found.affordances],
+                   fronts={f"{name}.{k}": v for k, v in found.fronts.items()},
+                   classes={f"{name}.{k}": v for k, v in found.classes.items()})
+        notes.append(f"{name}: {found.summary()}; inside by {out['inside']}")
+    else:
+        solids, methods = {}, set()
+        for pname, pm in meshes.items():
+            solids[f"{name}.{pname}"], method = to_solids(pm, f"{label}.{pname}", inside)
+            methods.add(method)
+        out.update(solids=solids, body=[], inside="+".join(sorted(methods)))
+    on_floor = raw.get("on_floor", False)
+    if not isinstance(on_floor, bool):
+        raise InteractError(f"{where(path, raw, 'on_floor')}: `on_floor` is true or false, got {on_floor!r}")
+    if on_floor:   # the standing floor (or the lowest point) to z = 0
+        every = {id(x.mesh): x.mesh for ss in out["solids"].values() for x in ss}
+        every |= {id(x.mesh): x.mesh for x in out["body"]} | {id(v): v for v in out.get("display", {}).values()}
+        z = out["floor"] if out["floor"] is not None else min(v.bounds[0, 2] for v in every.values())
+        for v in every.values():
+            v.apply_translation([0.0, 0.0, -z])
+        out["floor"] = None if out["floor"] is None else 0.0
+        notes.append(f"{name}: moved {-z:+.3f} m in z to stand on the floor")
+    return out
+
+
+def placement(raw, mesh: trimesh.Trimesh, main: Path | None, name: str, path) -> tuple[np.ndarray, list[str]]:
+    """The 4x4 transform that puts a user mesh in metres, +Z up, and one line for each guess made."""
+    notes = []
+    up = raw.get("up")
+    if up is None or str(up) == "auto":
+        up, why = guess_up(main)
+        if up != "z":
+            notes.append(f"{name}: read as {up.upper()}-up ({why}); turned to +Z up (give --up z / `up: z` if it "
+                         "now lies on its side)")
+    R = up_rotation(str(up))
+    m = mesh.copy()
+    m.apply_transform(R)
+    scale = raw.get("scale")
+    if scale is None or str(scale) == "auto":
+        scale, unit = guess_scale(m)
+        if unit != "m":
+            notes.append(f"{name}: {m.extents[2]:.0f} units tall, read as {unit}: scaled by {scale:g} to metres "
+                         "(give --scale 1 / `scale: 1` to keep its units)")
+    try:
+        scale = float(scale)
+    except (TypeError, ValueError):
+        raise InteractError(f"{where(path, raw, 'scale')}: `scale` is a number or auto, got {scale!r}") from None
+    if not np.isfinite(scale) or scale <= 0:
+        raise InteractError(f"{where(path, raw, 'scale')}: `scale` must be a positive number, got {scale!r}")
+    return np.diag([scale, scale, scale, 1.0]) @ R, notes
 
 
 def _user_affordances(raw, name, path, own_parts, pending) -> list[Affordance]:
@@ -295,7 +393,8 @@ def floor_object(floor, objects, path, spec, at_bottom: bool) -> SceneObject:
         lo, hi = b[:, 0].min(0), b[:, 1].max(0)
     else:
         lo, hi = np.array([-2.0, -2.0, 0.0]), np.array([2.0, 2.0, 0.0])
-    height = float(cfg.get("height", lo[2] if at_bottom else 0.0))
+    found = [o.floor for o in objects if o.floor is not None]   # a room's own floor, where people stand
+    height = float(cfg.get("height", max(found) if found else (lo[2] if at_bottom else 0.0)))
     center = np.array([(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, 0.0])
     size = cfg.get("size") or [max(4.0, hi[0] - lo[0] + 3.0), max(4.0, hi[1] - lo[1] + 3.0)]
     raw = LDict(name="floor", type="floor", position=[float(center[0]), float(center[1]), 0.0],

@@ -15,7 +15,7 @@ from interact.scene.prox import load_prox_sdf, prox_spec
 from interact.scene.sdf import VoxelGrid
 from interact.scene.spec import LDict, read_yaml, where
 
-SCENES_DIR = Path(__file__).resolve().parents[2] / "scenes"
+from interact import SCENES_DIR  # noqa: E402  (scenes/ at the repository top, shipped in the wheel)
 SCENE_KEYS = {"name", "floor", "objects", "sdf", "description"}
 PLACEMENT_KEYS = ("up", "scale", "on_floor")   # mesh-file options (`--up`, `--scale`, `--on-floor`)
 

@@ -1,8 +1,7 @@
 """User mesh files (.ply/.obj/.stl/.off/.glb/.gltf) as scene objects: loading, glTF nodes, closing.
 
-A mesh becomes closed solids for the SDF: a watertight mesh is split into its connected pieces
-(so overlapping pieces get the right sign); an open one gets its holes filled; a piece that stays
-open falls back to unsigned distance (no inside), with a warning.
+A mesh becomes solids for the SDF (`to_solids`): closed pieces, a winding-number soup, or a
+flood-filled room; see `interact.scene.sdf` for the inside methods.
 """
 
 from __future__ import annotations
@@ -20,20 +19,44 @@ MESH_SUFFIXES = (".ply", ".obj", ".stl", ".off", ".glb", ".gltf")
 _MAX_PIECES = 256
 
 
+UP_AXES = ("z", "-z", "y", "-y", "x", "-x")
+Y_UP_SUFFIXES = (".glb", ".gltf", ".obj")   # glTF says so; most .obj downloads (and Blender's export) are Y-up
+
+
 def up_rotation(up: str) -> np.ndarray:
-    """4x4 rotation taking the file's up axis ('z', 'y' or '-y') onto +Z."""
+    """4x4 rotation taking the file's up axis (one of `UP_AXES`) onto +Z."""
     up = str(up).lower()
-    if up == "z":
-        return np.eye(4)
-    if up == "y":  # glTF convention: +Y up -> rotate +90 deg about X
+    axis = {"z": [0, 0, 1], "-z": [0, 0, -1], "y": [0, 1, 0], "-y": [0, -1, 0], "x": [1, 0, 0], "-x": [-1, 0, 0]}
+    if up not in axis:
+        raise InteractError(f"up axis {up!r} is not one of {', '.join(UP_AXES)} (or auto)")
+    if up == "y":  # glTF convention: +Y up -> rotate +90 deg about X (glTF's front +Z becomes -Y)
         return trimesh.transformations.rotation_matrix(np.pi / 2, [1, 0, 0])
     if up == "-y":
         return trimesh.transformations.rotation_matrix(-np.pi / 2, [1, 0, 0])
-    raise InteractError(f"up axis {up!r} is not one of z, y, -y")
+    if up == "-z":
+        return trimesh.transformations.rotation_matrix(np.pi, [1, 0, 0])
+    if up in ("x", "-x"):
+        return trimesh.transformations.rotation_matrix(-np.sign(axis[up][0]) * np.pi / 2, [0, 1, 0])
+    return np.eye(4)
 
 
-def default_up(path: Path) -> str:
-    return "y" if path.suffix.lower() in (".glb", ".gltf") else "z"
+def guess_up(path: Path | None) -> tuple[str, str]:
+    """(up axis, why) for a file that does not say: Y for glTF (the format's rule) and .obj (the
+    usual export), Z for the rest (.ply, .stl, .off: scans and CAD)."""
+    if path is not None and path.suffix.lower() in Y_UP_SUFFIXES:
+        return "y", f"{path.suffix.lower()} files usually are"
+    return "z", "the usual for this file kind"
+
+
+def guess_scale(mesh: trimesh.Trimesh) -> tuple[float, str]:
+    """(factor to metres, unit) from the size: a thing people use stands 0.3-30 m tall, so a mesh
+    300 or more units tall is in millimetres, 30 or more in centimetres."""
+    h = float(mesh.extents[2]) if len(mesh.vertices) else 0.0
+    if h >= 300:
+        return 0.001, "millimetres"
+    if h >= 30:
+        return 0.01, "centimetres"
+    return 1.0, "m"
 
 
 def check_mesh_path(path: Path, context: str) -> Path:
@@ -92,26 +115,52 @@ def node_mesh(nodes: dict, name: str, context: str) -> tuple[trimesh.Trimesh, se
     return trimesh.util.concatenate([nodes[n] for n in sorted(used)]), used
 
 
-def to_solids(mesh: trimesh.Trimesh, label: str) -> list[Solid]:
-    """Closed solids for `mesh`: watertight pieces signed, open pieces unsigned (with a warning)."""
-    mesh = mesh.copy()
-    mesh.merge_vertices()
-    if not mesh.is_watertight:
-        trimesh.repair.fill_holes(mesh)
-    pieces = mesh.split(only_watertight=False) if mesh.body_count <= _MAX_PIECES else [mesh]
-    if len(pieces) == 0:
-        pieces = [mesh]
-    solids, open_faces = [], 0
-    for piece in pieces:
-        if piece.is_watertight:
-            if piece.volume < 0:
-                piece.invert()
-            solids.append(Solid(piece, True))
-        else:
-            solids.append(Solid(piece, False))
-            open_faces += len(piece.faces)
-    if open_faces:
-        warnings.warn(f"{label}: {open_faces} of {len(mesh.faces)} faces are in open (non-watertight) pieces "
-                      "that could not be closed; their SDF is unsigned distance (no inside), so penetration "
-                      "into them is not detected. Close the mesh for a signed SDF.", stacklevel=3)
-    return solids
+WALK_IN = (2.0, 1.8)   # metres: a mesh at least this wide (both horizontal sides) and tall can be walked into
+
+
+def clean(mesh: trimesh.Trimesh) -> trimesh.Trimesh:
+    """A copy with coincident vertices merged and duplicated or degenerate faces dropped."""
+    m = mesh.copy()
+    m.merge_vertices()
+    m.update_faces(m.unique_faces())
+    m.update_faces(m.nondegenerate_faces())
+    m.remove_unreferenced_vertices()
+    return m
+
+
+def walk_in(mesh: trimesh.Trimesh) -> bool:
+    """A room, shelter or hall: people go inside it, so its inside is mostly air."""
+    ext = mesh.extents
+    return bool(min(ext[0], ext[1]) >= WALK_IN[0] and ext[2] >= WALK_IN[1])
+
+
+def to_solids(mesh: trimesh.Trimesh, label: str, method: str = "auto") -> tuple[list[Solid], str]:
+    """Solids for `mesh` and the inside method used (`interact.scene.sdf.INSIDE_METHODS`).
+
+    `auto`: a walk-in mesh (`walk_in`) is flood-filled; a mesh whose pieces are (or, their small
+    holes filled, become) watertight is split into closed pieces (ray parity, so overlapping pieces
+    get the right sign); anything else (open pieces, soups, mixed normals) uses winding numbers.
+    """
+    if method not in ("auto", "closed", "winding", "flood", "unsigned"):
+        raise InteractError(f"{label}: inside method {method!r} is not one of auto, closed, winding, flood, unsigned")
+    mesh = clean(mesh)
+    if method == "auto" and walk_in(mesh):
+        method = "flood"
+    if method in ("auto", "closed"):
+        closed = mesh.copy()
+        if not closed.is_watertight:
+            trimesh.repair.fill_holes(closed)
+        pieces = closed.split(only_watertight=False) if closed.body_count <= _MAX_PIECES else [closed]
+        if len(pieces) and all(p.is_watertight for p in pieces):
+            for p in pieces:
+                if p.volume < 0:
+                    p.invert()
+            return [Solid(p, method="closed") for p in pieces], "closed"
+        if method == "closed":
+            warnings.warn(f"{label}: the mesh is not closed; its inside comes from winding numbers instead",
+                          stacklevel=3)
+        method = "winding"
+    if method == "winding":
+        with np.errstate(all="ignore"):   # open pieces have no volume to orient by; |w| takes either way
+            trimesh.repair.fix_normals(mesh, multibody=True)
+    return [Solid(mesh, method=method)], method

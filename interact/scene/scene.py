@@ -100,10 +100,10 @@ class Scene:
             if part in self.object_names():   # an object name stands for all its parts
                 return self.object(part)
             raise InteractError(f"scene {self.name}: unknown part {part!r} (parts: {', '.join(self.part_names())})")
-        return self._by_part[part]
+        return self._by_part[part].seen_from(part)
 
     def _part_keys(self, name: str) -> tuple[SceneObject, list[str]]:
-        o = self.owner(name)
+        o = self._by_part[name] if name in self._by_part else self.owner(name)
         return o, ([name] if name in o.parts else list(o.parts))
 
     def part_mesh(self, name: str) -> trimesh.Trimesh:
@@ -173,12 +173,10 @@ class Scene:
         flat = pts.reshape(-1, 3)
         out = np.full(len(flat), np.inf, np.float32)
         for o in objects:
-            ks = keys or list(o.solids)
             if o.analytic == "plane":
                 d = flat[:, 2] - floor_z(o)
             else:
-                solids = [s for k in ks for s in o.solids[k]]
-                d = exact_sdf(solids, o.local(flat))
+                d = exact_sdf(o.sdf_solids(keys), o.local(flat))
             out = np.minimum(out, d)
         return out.reshape(pts.shape[:-1])
 
@@ -194,7 +192,7 @@ class Scene:
             if o.analytic == "plane":
                 planes.append(((0.0, 0.0, 1.0), floor_z(o)))
                 continue
-            solids = [s for k in ks for s in o.solids[k]]
+            solids = o.sdf_solids(keys)
             if o.analytic == "box":
                 for s in solids:
                     lo, hi = s.mesh.bounds
@@ -205,6 +203,7 @@ class Scene:
             grid, hit = cached_grid(solids, o.sdf_voxel, margin, MAX_VOXELS)
             self.sdf_stats.append(dict(target=o.name if keys is None else ",".join(ks), voxels=int(grid.values.size),
                                        voxel=float(grid.spacing[0]), seconds=time.perf_counter() - t0, cached=hit,
+                                       inside=o.inside if keys is None else "surface",
                                        shape=tuple(grid.values.shape)))
             grids.append((grid, o.rotation, o.position))
         return SDFGrid(grids=grids, boxes=boxes, planes=planes)
@@ -237,8 +236,10 @@ class Scene:
         lines = [f"{self.name}  (id {self.id})" + (f": {self.description}" if self.description else "")]
         for o in self.objects:
             pos = ", ".join(f"{v:g}" for v in np.round(o.position, 3))
-            lines.append(f"  {o.name} [{o.type}] at ({pos}) yaw {o.yaw:g}: parts "
-                         + ", ".join(p.split(".", 1)[1] for p in o.parts))
+            inside = "" if o.analytic else f", inside by {o.inside}"
+            lines.append(f"  {o.name} [{o.type}{inside}] at ({pos}) yaw {o.yaw:g}: parts "
+                         + ", ".join(p.split(".", 1)[1] + (f" ({o.classes[p]})" if p in o.classes else "")
+                                     for p in o.parts))
             for a in o.affordances:
                 cs = ", ".join(f"{c.body_part} {c.kind} {c.object_part}" for c in a.contacts)
                 lines.append(f"    {a.action}" + (f" ({a.posture})" if a.posture else "") + f": {cs}")

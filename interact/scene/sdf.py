@@ -1,10 +1,15 @@
-"""Signed distance grids from closed solids, through Open3D's `RaycastingScene`, cached on disk.
+"""Signed distance grids from solids, through Open3D's `RaycastingScene`, cached on disk.
 
-Open3D decides inside/outside by ray parity, which is wrong where two closed meshes overlap. So a
-grid here is the minimum over solids of each solid's own signed distance: the unsigned distance
-to all triangles everywhere (exact outside every solid), and inside each solid (tested by ray
-parity against that solid alone, over the block of grid points in its bounding box) minus the
-distance to that solid's surface. Solids marked unsigned (open user meshes) add distance only.
+A grid is the minimum over solids of each solid's own signed distance: the unsigned distance to
+all triangles everywhere (exact outside every solid), and inside each solid minus the distance to
+that solid's surface. Each solid says how its inside is decided (`Solid.method`):
+- `closed`: a watertight mesh, by ray parity (Open3D) against that solid alone;
+- `winding`: any triangle soup (open pieces, flipped or mixed normals), by the generalised winding
+  number (libigl's fast winding number): inside where |w| > 1/2;
+- `flood`: rooms and other walk-in meshes, by a flood fill of the space between the triangles:
+  air is what connects to the outside or is big enough to stand in, solid is every other pocket
+  (walls, counters, closed furniture); normals play no part;
+- `unsigned`: distance only, no inside.
 
 Grids are narrow-band: exact within `BAND` of every surface, interpolated from a coarser exact
 grid further away (see `compute_grid`).
@@ -35,12 +40,39 @@ BAND = 0.03                # metres: samples nearer than this to a surface are a
 _CHUNK = 2_000_000
 
 
+INSIDE_METHODS = ("closed", "winding", "flood", "unsigned")
+FLOOD_VOXELS = 6_000_000   # label grid of a flood-filled solid (its voxel grows beyond this)
+AIR_HEIGHT = 1.5           # metres: a closed pocket this tall ...
+AIR_CLEARANCE = 0.35       # ... with this much room somewhere in it is air (a room), not solid
+
+
 @dataclass
 class Solid:
-    """One closed mesh (or an open one whose distance is used unsigned) in some local frame."""
+    """One mesh in some local frame and how its inside is decided (`INSIDE_METHODS`)."""
 
     mesh: trimesh.Trimesh
     signed: bool = True
+    method: str = "closed"
+
+    def __post_init__(self):
+        if not self.signed:
+            self.method = "unsigned"
+        if self.method not in INSIDE_METHODS:
+            raise ValueError(f"inside method {self.method!r} is not one of {INSIDE_METHODS}")
+        self.signed = self.method != "unsigned"
+        self._flood = None
+
+    def inside(self, points: np.ndarray) -> np.ndarray:
+        """Whether each point (N,3) float32 is inside (methods winding and flood)."""
+        if self.method == "winding":
+            import igl
+
+            w = igl.fast_winding_number(np.asarray(self.mesh.vertices, np.float64),
+                                        np.asarray(self.mesh.faces, np.int64), points.astype(np.float64))
+            return np.abs(w) > 0.5
+        if self._flood is None:
+            self._flood = flood_labels(self.mesh)
+        return self._flood.inside(points, self.mesh)
 
 
 @dataclass
@@ -73,6 +105,8 @@ def solids_key(solids: list[Solid], **settings) -> str:
     h = hashlib.sha256(json.dumps({"v": SDF_VERSION, **settings}, sort_keys=True).encode())
     for s in solids:
         h.update(b"S" if s.signed else b"U")
+        if s.method in ("winding", "flood"):
+            h.update(s.method.encode() + f"{AIR_HEIGHT},{AIR_CLEARANCE},{FLOOD_VOXELS}".encode())
         h.update(np.round(np.asarray(s.mesh.vertices, np.float64) * 1e6).astype(np.int64).tobytes())
         h.update(np.asarray(s.mesh.faces, np.int64).tobytes())
     return h.hexdigest()
@@ -168,10 +202,105 @@ def exact_sdf(solids: list[Solid], points: np.ndarray) -> np.ndarray:
         if len(near) == 0:
             continue
         scene = _o3d_scene([s.mesh])
-        signed = _query(scene, "compute_signed_distance", points[near], nsamples=3)
-        inside = signed < 0
+        if s.method == "closed":
+            signed = _query(scene, "compute_signed_distance", points[near], nsamples=3)
+            inside = signed < 0
+        else:
+            inside = s.inside(points[near])
+            signed = _scatter(-_query(scene, "compute_distance", points[near][inside]), inside)
         out[near[inside]] = np.minimum(out[near[inside]], signed[inside])
     return out
+
+
+def _scatter(values: np.ndarray, mask: np.ndarray) -> np.ndarray:
+    full = np.zeros(len(mask), np.float32)
+    full[mask] = values
+    return full
+
+
+@dataclass
+class FloodLabels:
+    """A flood-filled solid: `solid[i,j,k]` for the voxel centred at `origin + (i,j,k) * voxel`;
+    `surface` marks voxels the triangles pass through."""
+
+    solid: np.ndarray
+    surface: np.ndarray
+    origin: np.ndarray
+    voxel: float
+
+    def _lookup(self, pts):
+        ijk = np.round((pts - self.origin) / self.voxel).astype(np.int64)
+        ok = np.all((ijk >= 0) & (ijk < np.asarray(self.solid.shape)), axis=1)
+        ijk = np.where(ok[:, None], ijk, 0)
+        return ok, tuple(ijk.T)
+
+    def inside(self, points: np.ndarray, mesh: trimesh.Trimesh) -> np.ndarray:
+        """Inside where the point's voxel is solid; in a voxel the triangles pass through, the voxel
+        1.5 voxels beyond the point, away from the nearest surface point, decides."""
+        pts = np.asarray(points, np.float64)
+        ok, ijk = self._lookup(pts)
+        out = ok & self.solid[ijk]
+        on = np.flatnonzero(ok & self.surface[ijk])
+        if len(on):
+            scene = _o3d_scene([mesh])
+            import open3d as o3d
+
+            closest = scene.compute_closest_points(o3d.core.Tensor(pts[on].astype(np.float32)))["points"].numpy()
+            d = pts[on] - closest
+            n = np.linalg.norm(d, axis=1, keepdims=True)
+            step = np.where(n > 1e-9, d / np.maximum(n, 1e-12), 0.0) * 1.5 * self.voxel
+            ok2, ijk2 = self._lookup(pts[on] + step)
+            out[on] = ok2 & self.solid[ijk2]
+        return out
+
+
+def surface_points(mesh: trimesh.Trimesh, spacing: float) -> tuple[np.ndarray, np.ndarray]:
+    """Points on every triangle no further than `spacing` apart (a barycentric grid per triangle),
+    and the face each lies on."""
+    tri = np.asarray(mesh.triangles, np.float64)
+    edges = np.linalg.norm(tri[:, [1, 2, 0]] - tri, axis=2).max(1)
+    k = np.clip(np.ceil(edges / spacing).astype(int), 1, 4000)
+    pts, fidx = [], []
+    for kk in np.unique(k):
+        faces = np.flatnonzero(k == kk)
+        i, j = np.meshgrid(np.arange(kk + 1), np.arange(kk + 1), indexing="ij")
+        keep = (i + j) <= kk
+        u, v = i[keep] / kk, j[keep] / kk
+        w = np.stack([1 - u - v, u, v], 1)                       # (m, 3)
+        for a in range(0, len(faces), max(1, 2_000_000 // len(w))):
+            f = faces[a:a + max(1, 2_000_000 // len(w))]
+            pts.append(np.einsum("mk,fkd->fmd", w, tri[f]).reshape(-1, 3))
+            fidx.append(np.repeat(f, len(w)))
+    return np.concatenate(pts), np.concatenate(fidx)
+
+
+def flood_labels(mesh: trimesh.Trimesh, max_voxels: int = FLOOD_VOXELS) -> FloodLabels:
+    """Voxelise the triangles, label the pockets of space between them, and call solid every pocket
+    that neither reaches the grid's border nor is an enclosed room (AIR_HEIGHT tall with AIR_CLEARANCE)."""
+    from scipy import ndimage
+
+    lo, hi = mesh.bounds
+    ext = hi - lo
+    voxel = max(DEFAULT_VOXEL, float((np.prod(ext + 0.04) / max_voxels) ** (1 / 3)))
+    origin = lo - 2 * voxel
+    n = np.ceil((ext + 4 * voxel) / voxel).astype(int) + 1
+    pts, _ = surface_points(mesh, voxel / 2)
+    ijk = np.clip(np.round((pts - origin) / voxel).astype(np.int64), 0, n - 1)
+    surface = np.zeros(tuple(n), bool)
+    surface[tuple(ijk.T)] = True
+    labels, count = ndimage.label(~surface)
+    border = np.unique(np.concatenate([labels[0].ravel(), labels[-1].ravel(), labels[:, 0].ravel(),
+                                       labels[:, -1].ravel(), labels[:, :, 0].ravel(), labels[:, :, -1].ravel()]))
+    air = np.zeros(count + 1, bool)
+    air[0] = True                       # label 0: the surface voxels themselves
+    air[border] = True
+    for lab, sl in enumerate(ndimage.find_objects(labels), start=1):
+        if air[lab] or sl is None or (sl[2].stop - sl[2].start) * voxel < AIR_HEIGHT:
+            continue
+        pocket = labels[sl] == lab
+        if ndimage.distance_transform_edt(pocket).max() * voxel >= AIR_CLEARANCE:
+            air[lab] = True
+    return FloodLabels(~air[labels], surface, origin, voxel)
 
 
 def _inside(scene, pts: np.ndarray) -> np.ndarray:

@@ -73,7 +73,7 @@ def test_bike_affordance(loaded):
 def test_single_mesh_file_is_a_scene(shapes_dir):
     s = Scene.load(shapes_dir / "box.ply")
     assert s.object_names() == ["box", "floor"]
-    assert s.part_names() == ["box.mesh", "floor.surface"]
+    assert s.part_names() == ["box.step", "box.mesh", "floor.surface"]   # its top, 20 cm up, is a step
     assert np.isclose(s.floor_height, 0.4)      # floor at the mesh's lowest point
 
 
@@ -115,14 +115,12 @@ def test_user_mesh_parts_affordances_and_gltf_nodes(shapes_dir, tmp_path):
     assert abs(d[0] - 0.10) < 2e-3
 
 
-def test_open_mesh_falls_back_to_unsigned_with_warning(shapes_dir):
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always")
-        s = Scene.load(shapes_dir / "tube.ply")
-    assert any("unsigned" in str(w.message) for w in caught)
-    inside_tube = s.object("tube").position + [0, 0, 0]
-    d = s.part_sdf("tube.mesh", [inside_tube, inside_tube + [0.1, 0, 0]], exact=True)
-    assert np.all(d >= -1e-6) and abs(d[0] - 0.1) < 5e-3 and abs(d[1]) < 5e-3
+def test_open_tube_is_signed_by_winding_numbers(shapes_dir):
+    s = Scene.load(shapes_dir / "tube.ply")
+    assert s.object("tube").inside == "winding" and "inside by winding" in s.summary()
+    centre = s.object("tube").position + [0, 0, 0]
+    d = s.part_sdf("tube.mesh", [centre, centre + [0.1, 0, 0], centre + [0.2, 0, 0]], exact=True)
+    assert -0.1 - 5e-3 < d[0] < -0.1 + 5e-3 and abs(d[1]) < 5e-3 and abs(d[2] - 0.1) < 5e-3
 
 
 def test_boat_hull_is_a_closed_wall(loaded):

@@ -1,0 +1,484 @@
+"""Affordances from geometry, for a mesh that comes without parts: support surfaces (seats, sofas,
+beds, table and counter tops, perches, steps, the floor), backrests and armrests, walls, and
+graspable bars, rails and posts become named parts with affordances and phrases.
+
+Everything is read from the triangles with unreliable normals in mind:
+- a support surface is a patch of near-horizontal triangles with free space above it (a ray cast
+  up from the surface hits nothing for a while; the underside of a slab fails that test), grouped
+  by height and adjacency; its class comes from its height above the floor, its size and what
+  rises around it;
+- the floor is a large such patch at the bottom with head room above (a room's floor may lie
+  above its lowest vertex);
+- a backrest is the near-vertical area rising behind a seat, armrests the area beside it;
+- walls are large vertical planes of a walk-in mesh; bars are thin, long separate pieces.
+Coordinates: the object frame, metres, +Z up.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import trimesh
+
+from interact.scene.affordance import Affordance, Contact
+from interact.scene.sdf import surface_points
+
+CELL = 0.04            # metres: xy cell of the support-surface map
+LAYER = 0.03           # metres: height cell of the support-surface map
+HORIZONTAL = 0.975     # |n_z| of a support triangle (about 13 degrees)
+VERTICAL = 0.2         # |n_z| below this: a wall-like triangle
+HEAD_ROOM = 1.6        # metres above a floor or step
+MIN_AREA = 0.04        # m^2: smallest support surface
+
+# class -> words a prompt may use for it (the first is the part's name)
+NOUNS = {
+    "seat": ("seat", "chair", "stool"),
+    "armchair": ("seat", "armchair", "chair", "easy chair"),
+    "bench": ("seat", "bench"),
+    "sofa": ("seat", "sofa", "couch", "settee"),
+    "bed": ("bed", "mattress"),
+    "table": ("top", "table", "tabletop", "desk", "side table"),
+    "counter": ("counter", "worktop", "countertop", "kitchen counter", "bar", "work surface"),
+    "perch": ("perch", "bench", "perch bench", "ledge"),
+    "step": ("step", "stairs", "stair", "staircase"),
+    "backrest": ("backrest", "back of the chair"),
+    "armrest": ("armrest", "arm of the chair"),
+    "wall": ("wall",),
+    "rail": ("rail", "bar", "railing", "handrail"),
+    "post": ("post", "pole"),
+    "handle": ("handle", "grip"),
+}
+
+
+@dataclass
+class Patch:
+    """A support surface: its faces, height, area and shape (principal axes in xy)."""
+
+    faces: np.ndarray
+    z: float
+    area: float
+    centre: np.ndarray           # (2,)
+    axes: np.ndarray             # (2,2): rows = long axis, short axis (unit xy)
+    half: np.ndarray             # (2,) half extents along the axes
+    clearance: float
+    cls: str = ""
+
+
+@dataclass
+class Discovery:
+    """What `discover` found; part names are bare (the object qualifies them)."""
+
+    parts: dict[str, np.ndarray] = field(default_factory=dict)      # part -> face indices
+    classes: dict[str, str] = field(default_factory=dict)           # part -> class (NOUNS key)
+    normals: dict[str, np.ndarray | None] = field(default_factory=dict)
+    fronts: dict[str, tuple[np.ndarray, np.ndarray]] = field(default_factory=dict)   # part -> (front, facing)
+    affordances: list[Affordance] = field(default_factory=list)
+    floor: float | None = None       # z of a standing floor found in the mesh
+    walk_in: bool = False
+    facing: np.ndarray | None = None  # the object's usual facing (a chair's), None when it has none
+
+    def summary(self) -> str:
+        counts: dict[str, int] = {}
+        for c in self.classes.values():
+            counts[c] = counts.get(c, 0) + 1
+        found = ", ".join(f"{n} {c}{'s' if n > 1 else ''}" for c, n in counts.items()) or "no surfaces"
+        return found + (f"; floor at z = {self.floor:.3f}" if self.floor is not None else "")
+
+
+def discover(mesh: trimesh.Trimesh, walk_in: bool) -> Discovery:
+    """Parts and affordances of `mesh` (object frame, metres, +Z up)."""
+    out = Discovery(walk_in=walk_in)
+    normals = mesh.face_normals
+    patches = _support_patches(mesh, normals)
+    lo, hi = mesh.bounds
+    footprint = float(np.prod(hi[:2] - lo[:2]))
+    floor = [p for p in patches if p.z <= lo[2] + 0.2 and p.clearance >= HEAD_ROOM and p.area >= 0.4 * footprint]
+    floor_z = lo[2]
+    if floor:
+        f = max(floor, key=lambda p: p.area)
+        out.floor, floor_z = f.z, f.z
+        patches = [p for p in patches if p is not f]
+    taken = np.zeros(len(mesh.faces), bool)
+    _classify(patches, floor_z)
+    o3d_scene = _raycaster(mesh)
+    found = []   # (class, patch, (backrest, armrests, facing) or None)
+    for p in sorted((p for p in patches if p.cls), key=lambda p: -p.area):
+        around = None
+        if p.cls in ("seat", "bench", "sofa", "bed") or (p.cls == "table" and p.half[1] < 0.225):
+            back, arms, facing = _backrest(mesh, normals, p, taken)
+            if back is not None:
+                around = (back, arms, facing)
+                if p.cls == "table":       # a narrow high plank against a wall: a perch bench
+                    p.cls = "perch"
+                elif p.cls == "seat" and arms:
+                    p.cls = "armchair"
+            elif p.cls == "sofa":              # a long seat with nothing behind it
+                p.cls = "bench"
+        found.append((p.cls, p, around))
+    counts: dict[str, int] = {}
+    for cls, _, _ in found:
+        counts[NOUNS[cls][0]] = counts.get(NOUNS[cls][0], 0) + 1
+    index: dict[str, int] = {}
+    seat_facing = None
+    for cls, p, around in found:
+        base = NOUNS[cls][0]
+        numbered = counts[base] > 1
+        if not numbered:
+            key = base
+        else:
+            index[base] = index.get(base, 0) + 1
+            key = f"{base}_{index[base]}"
+        faces = p.faces[~taken[p.faces]]
+        if len(faces) == 0:
+            continue
+        taken[faces] = True
+        out.parts[key], out.classes[key], out.normals[key] = faces, cls, np.array([0.0, 0.0, 1.0])
+        if cls == "perch":
+            f3 = np.append(around[2] if around else _open_side(o3d_scene, p, floor_z), 0.0)
+            out.fronts[key] = (f3, f3)
+            if around:
+                taken[around[0]] = True    # the wall behind is no one's backrest (it stays in the rest)
+            out.affordances += _surface_affordances(key, cls, numbered)
+        elif cls in ("seat", "armchair", "bench", "sofa", "bed"):
+            extra = {}
+            if around is not None:
+                back, arms, facing = around
+                back = back[~taken[back]]
+                bk = "backrest" if not numbered else f"{key}_backrest"
+                if len(back):
+                    taken[back] = True
+                    out.parts[bk], out.classes[bk], out.normals[bk] = back, "backrest", np.append(facing, 0.0)
+                    extra["backrest"] = bk
+                for side, faces_a in arms.items():
+                    faces_a = faces_a[~taken[faces_a]]
+                    if len(faces_a):
+                        ak = f"{side}_armrest" if not numbered else f"{key}_{side}_armrest"
+                        taken[faces_a] = True
+                        out.parts[ak], out.classes[ak], out.normals[ak] = faces_a, "armrest", np.array([0.0, 0.0, 1.0])
+                f3 = np.append(facing, 0.0)
+                out.fronts[key] = (f3, f3)
+                if bk in out.parts:
+                    out.fronts[bk] = (f3, f3)
+                if seat_facing is None:
+                    seat_facing = f3
+            out.affordances += _seat_affordances(key, cls, extra, numbered)
+        else:
+            if cls in ("table", "counter"):
+                front = _open_side(o3d_scene, p, floor_z)
+                out.fronts[key] = (np.append(front, 0.0), -np.append(front, 0.0))
+            out.affordances += _surface_affordances(key, cls, numbered)
+    if walk_in:
+        for key, faces, normal in _walls(mesh, normals, taken, floor_z):
+            taken[faces] = True
+            out.parts[key], out.classes[key], out.normals[key] = faces, "wall", normal
+            out.fronts[key] = (normal, normal)
+            out.affordances += _wall_affordances(key)
+    for key, faces, cls in _bars(mesh, taken, floor_z):
+        taken[faces] = True
+        out.parts[key], out.classes[key], out.normals[key] = faces, cls, None
+        out.affordances += _bar_affordances(key, cls)
+    out.facing = None if walk_in else seat_facing
+    return out
+
+
+# ---------------------------------------------------------------------- support surfaces
+def _raycaster(mesh):
+    import open3d as o3d
+
+    scene = o3d.t.geometry.RaycastingScene()
+    scene.add_triangles(o3d.core.Tensor(np.asarray(mesh.vertices, np.float32)),
+                        o3d.core.Tensor(np.asarray(mesh.faces, np.uint32)))
+    return scene
+
+
+def _support_patches(mesh, normals) -> list[Patch]:
+    """Near-horizontal surfaces with free space above, grouped into patches by height and adjacency."""
+    import open3d as o3d
+    from scipy import ndimage
+
+    low = mesh.triangles[:, :, 2].min(1) <= mesh.bounds[0, 2] + 1.6   # nobody uses a surface higher up
+    hz = np.flatnonzero((np.abs(normals[:, 2]) >= HORIZONTAL) & low)
+    if len(hz) == 0:
+        return []
+    sub = trimesh.Trimesh(mesh.vertices, mesh.faces[hz], process=False)
+    pts, fidx = surface_points(sub, CELL * 0.7)
+    fidx = hz[fidx]
+    scene = _raycaster(mesh)
+    rays = np.concatenate([pts + [0.0, 0.0, 0.004], np.tile([0.0, 0.0, 1.0], (len(pts), 1))], 1).astype(np.float32)
+    up = np.empty(len(pts), np.float32)
+    for a in range(0, len(pts), 2_000_000):
+        up[a:a + 2_000_000] = scene.cast_rays(o3d.core.Tensor(rays[a:a + 2_000_000]))["t_hit"].numpy()
+    free = up >= 0.2
+    pts, fidx, up = pts[free], fidx[free], np.minimum(up[free], 10.0)
+    if len(pts) == 0:
+        return []
+    lo = pts.min(0)
+    ijk = np.floor((pts - lo) / [CELL, CELL, LAYER]).astype(np.int64)
+    grid = np.zeros(tuple(ijk.max(0) + 1), bool)
+    grid[tuple(ijk.T)] = True
+    labels, count = ndimage.label(grid, structure=np.ones((3, 3, 3)))
+    lab = labels[tuple(ijk.T)]
+    order = np.argsort(lab, kind="stable")
+    bounds = np.searchsorted(lab[order], np.arange(1, count + 2))
+    total = np.bincount(fidx, minlength=len(mesh.faces))
+    cell_key = ijk[:, 0] * (grid.shape[1] + 1) + ijk[:, 1]
+    patches = []
+    for k in np.flatnonzero(np.diff(bounds) * (CELL * 0.7) ** 2 >= MIN_AREA * 0.5):
+        idx = order[bounds[k]:bounds[k + 1]]
+        _, first = np.unique(cell_key[idx], return_index=True)
+        cells = ijk[idx[first], :2]
+        area = len(cells) * CELL * CELL
+        if area < MIN_AREA:
+            continue
+        xy = (cells + 0.5) * CELL + lo[:2]
+        centre = xy.mean(0)
+        if len(xy) > 2:
+            _, vecs = np.linalg.eigh(np.cov((xy - centre).T))
+            axes = vecs[:, ::-1].T
+        else:
+            axes = np.eye(2)
+        proj = (xy - centre) @ axes.T
+        half = (proj.max(0) - proj.min(0)) / 2 + CELL / 2
+        centre = centre + axes.T @ ((proj.max(0) + proj.min(0)) / 2)
+        faces, n = np.unique(fidx[idx], return_counts=True)
+        faces = faces[n * 2 >= total[faces]]   # a face most of whose samples lie elsewhere is another patch's
+        patches.append(Patch(faces, float(np.median(pts[idx, 2])), area, centre, axes, half,
+                             float(np.median(up[idx]))))
+    return patches
+
+
+def _classify(patches: list[Patch], floor_z: float) -> None:
+    """Set each patch's class from its height above the floor, its size and its neighbours."""
+    steps = [p for p in patches if 0.08 <= p.z - floor_z <= 1.5 and p.clearance >= HEAD_ROOM and p.half[1] >= 0.1]
+    steps.sort(key=lambda p: p.z)
+    flight = set()
+    for a, b in zip(steps, steps[1:]):   # a flight: rises of 10-25 cm between neighbouring treads
+        if 0.08 <= b.z - a.z <= 0.26 and np.linalg.norm(a.centre - b.centre) <= 0.3 + a.half[1] + b.half[1]:
+            flight |= {id(a), id(b)}
+    for p in patches:
+        h, length, width = p.z - floor_z, 2 * p.half[0], 2 * p.half[1]
+        if id(p) in flight:
+            p.cls = "step"
+        elif h < 0.08 or h > 1.4 or p.clearance < 0.3:
+            p.cls = ""
+        elif h < 0.25:
+            p.cls = "step" if width >= 0.2 and p.clearance >= HEAD_ROOM else ""
+        elif h <= 0.65 and width >= 0.25:
+            if p.clearance < 0.5:            # no room to sit up: a shelf
+                p.cls = ""
+            elif 1.8 <= length <= 2.5 and width >= 0.85:
+                p.cls = "bed"
+            elif length >= 1.2 and width >= 0.4:
+                p.cls = "sofa"
+            elif length >= 1.0:
+                p.cls = "bench"
+            else:
+                p.cls = "seat"
+        elif h <= 1.1 and width < 0.25 and length >= 0.5:
+            p.cls = "perch"
+        elif h > 0.65 and width >= 0.25 and p.area >= 0.1:
+            p.cls = "counter" if h >= 0.82 and length >= 1.0 else "table"
+        else:
+            p.cls = ""
+
+
+def _open_side(scene, p: Patch, floor_z: float) -> np.ndarray:
+    """The horizontal direction (unit xy) from a surface to the side with room to stand: a long side
+    with at least 0.6 m free in front of it at shin, hip and chest height (the freest), else the
+    freest side."""
+    import open3d as o3d
+
+    free = []
+    dirs = (p.axes[1], -p.axes[1], p.axes[0], -p.axes[0])      # long sides first
+    for d in dirs:
+        reach = abs(d @ p.axes[0]) * p.half[0] + abs(d @ p.axes[1]) * p.half[1]
+        xy = p.centre + d * (reach + 0.03)
+        rays = [[xy[0], xy[1], floor_z + h, d[0], d[1], 0.0] for h in (0.3, 0.9, 1.3)]
+        t = scene.cast_rays(o3d.core.Tensor(np.asarray(rays, np.float32)))["t_hit"].numpy()
+        free.append(float(np.minimum(t, 10.0).min()))
+    best = int(np.argmax(free[:2])) if max(free[:2]) >= 0.6 else int(np.argmax(free))
+    return dirs[best] / np.linalg.norm(dirs[best])
+
+
+# ---------------------------------------------------------------------- around a seat
+def _backrest(mesh, normals, p: Patch, taken) -> tuple[np.ndarray | None, dict, np.ndarray | None]:
+    """(backrest faces, {'left'|'right': armrest faces}, facing xy) of a seat; (None, {}, None)
+    when nothing rises behind it."""
+    c = mesh.triangles_center
+    area = mesh.area_faces
+    rel = c[:, :2] - p.centre
+    local = rel @ p.axes.T                  # along long, short axes
+    dz = c[:, 2] - p.z
+    vert = (np.abs(normals[:, 2]) < 0.5) & ~taken
+    band = (dz > 0.08) & (dz < 0.9)
+    best, best_area, best_d = None, 0.0, None
+    for ax in (0, 1):
+        for sgn in (1.0, -1.0):
+            other = 1 - ax
+            behind = (sgn * local[:, ax] >= p.half[ax] - 0.12) & (sgn * local[:, ax] <= p.half[ax] + 0.15)
+            along = np.abs(local[:, other]) <= p.half[other] + 0.05
+            sel = vert & band & behind & along
+            a = float(area[sel].sum())
+            if a > best_area:
+                best, best_area, best_d = sel, a, sgn * p.axes[ax]
+    if best is None or best_area < max(0.03, 0.04 * _width_across(p, best_d)):
+        return None, {}, None
+    facing = -best_d
+    lateral = np.array([-facing[1], facing[0]])     # the sitter's left
+    arms = {}
+    lat = rel @ lateral
+    fwd = rel @ facing
+    reach_lat = abs(lateral @ p.axes[0]) * p.half[0] + abs(lateral @ p.axes[1]) * p.half[1]
+    reach_fwd = abs(facing @ p.axes[0]) * p.half[0] + abs(facing @ p.axes[1]) * p.half[1]
+    for side, sgn in (("left", 1.0), ("right", -1.0)):
+        sel = (~taken & ~best & (sgn * lat >= reach_lat - 0.1) & (sgn * lat <= reach_lat + 0.25)
+               & (np.abs(fwd) <= reach_fwd + 0.05) & (dz > 0.1) & (dz < 0.45))
+        if area[sel].sum() >= 0.02:
+            arms[side] = np.flatnonzero(sel)
+    return np.flatnonzero(best), arms, facing
+
+
+def _width_across(p: Patch, d: np.ndarray) -> float:
+    side = np.array([-d[1], d[0]])
+    return float(2 * (abs(side @ p.axes[0]) * p.half[0] + abs(side @ p.axes[1]) * p.half[1]))
+
+
+# ---------------------------------------------------------------------- walls and bars
+def _walls(mesh, normals, taken, floor_z: float, most: int = 8):
+    """Large vertical planes (at least 2 m^2 and 1.5 m tall): [(name, faces, normal into the room)]."""
+    vert = np.flatnonzero((np.abs(normals[:, 2]) < VERTICAL) & ~taken)
+    if len(vert) == 0:
+        return []
+    n = normals[vert, :2] / np.maximum(np.linalg.norm(normals[vert, :2], axis=1, keepdims=True), 1e-9)
+    theta = np.mod(np.arctan2(n[:, 1], n[:, 0]), np.pi)
+    canon = np.stack([np.cos(theta), np.sin(theta)], 1)
+    c = mesh.triangles_center[vert]
+    rho = np.sum(canon * c[:, :2], 1)
+    key = np.stack([np.round(theta / np.radians(5)) % 36, np.round(rho / 0.05)], 1).astype(np.int64)
+    uniq, inv = np.unique(key, axis=0, return_inverse=True)
+    inv = inv.ravel()
+    area = np.bincount(inv, weights=mesh.area_faces[vert], minlength=len(uniq))
+    centre = mesh.bounds.mean(0)[:2]
+    out = []
+    for g in np.argsort(-area):
+        if area[g] < 2.0 or len(out) >= most:
+            break
+        faces = vert[inv == g]
+        zs = mesh.triangles[faces][:, :, 2]
+        if zs.max() - max(zs.min(), floor_z) < 1.5:
+            continue
+        nrm = canon[inv == g][0]
+        inward = nrm if (centre - c[inv == g].mean(0)[:2]) @ nrm >= 0 else -nrm
+        out.append((f"wall_{len(out) + 1}", faces, np.append(inward, 0.0)))
+    return out
+
+
+def _bars(mesh, taken, floor_z: float, most: int = 12):
+    """Thin, long separate pieces within reach: [(name, faces, 'rail' | 'post' | 'handle')]."""
+    from scipy.sparse.csgraph import connected_components
+
+    free = np.flatnonzero(~taken)
+    if len(free) == 0 or len(free) > 400_000:
+        return []
+    adj = mesh.face_adjacency
+    keep = ~taken[adj[:, 0]] & ~taken[adj[:, 1]]
+    import scipy.sparse as sp
+
+    a = adj[keep]
+    g = sp.coo_matrix((np.ones(len(a)), (a[:, 0], a[:, 1])), shape=(len(mesh.faces),) * 2)
+    _, comp = connected_components(g, directed=False)
+    out, counts = [], {}
+    verts = mesh.vertices
+    for label in np.unique(comp[free]):
+        faces = free[comp[free] == label]
+        if len(faces) < 4 or len(faces) > 5000:
+            continue
+        pts = verts[np.unique(mesh.faces[faces])]
+        centre = pts.mean(0)
+        _, s, vt = np.linalg.svd(pts - centre, full_matrices=False)
+        proj = (pts - centre) @ vt.T
+        ext = proj.max(0) - proj.min(0)
+        if ext[0] < 0.25 or ext[1] > 0.07:
+            continue
+        if pts[:, 2].max() < floor_z + 0.3 or pts[:, 2].min() > floor_z + 2.0:
+            continue
+        cls = "post" if abs(vt[0, 2]) > 0.8 else ("handle" if ext[0] < 0.4 else "rail")
+        counts[cls] = counts.get(cls, 0) + 1
+        out.append((f"{cls}_{counts[cls]}", faces, cls))
+        if len(out) >= most:
+            break
+    return out
+
+
+# ---------------------------------------------------------------------- affordances
+def _words(cls: str) -> tuple[str, ...]:
+    return NOUNS[cls][1:] if len(NOUNS[cls]) > 1 else NOUNS[cls]
+
+
+def _aff(action, contacts, posture, templates, nouns) -> Affordance:
+    phrases = tuple(dict.fromkeys(t.format(n=n) for t in templates for n in nouns))
+    return Affordance("", action, tuple(Contact(b, p, k) for b, p, k in contacts), posture, phrases)
+
+
+def _act(verb: str, key: str, numbered: bool) -> str:
+    return f"{verb}_{key}" if numbered else verb
+
+
+def _seat_affordances(key: str, cls: str, extra: dict, numbered: bool) -> list[Affordance]:
+    nouns = _words(cls)
+    out = []
+    if cls == "bed":
+        out.append(_aff(_act("lie", key, numbered), [("back", key, "on")], "lying",
+                        ["lying on the {n}", "lie on the {n}", "lying in {n}", "sleeping in the {n}"], nouns))
+        out.append(_aff(_act("lie_front", key, numbered), [("belly", key, "on")], "lying",
+                        ["lying face down on the {n}", "lying on the stomach on the {n}"], nouns))
+        out.append(_aff(_act("sit", key, numbered), [("buttocks", key, "on")], "sitting",
+                        ["sitting on the edge of the {n}", "sitting on the {n}"], nouns))
+        return out
+    out.append(_aff(_act("sit", key, numbered), [("buttocks", key, "on")], "sitting",
+                    ["sitting on the {n}", "sit on the {n}", "seated on the {n}", "sitting in the {n}"], nouns))
+    if "backrest" in extra:
+        out.append(_aff(_act("sit_back", key, numbered), [("buttocks", key, "on"), ("back", extra["backrest"], "against")],
+                        "sitting", ["leaning back in the {n}", "sitting back in the {n}", "curled up in the {n}",
+                                    "sitting with the back against the backrest of the {n}"], nouns))
+    if cls in ("sofa", "bench"):
+        out.append(_aff(_act("lie", key, numbered), [("back", key, "on")], "lying",
+                        ["lying on the {n}", "stretched out on the {n}"], nouns))
+    out.append(_aff(_act("stand_on", key, numbered), [("left_sole", key, "on"), ("right_sole", key, "on")], "standing",
+                    ["standing on the {n}", "stand on the {n}"], nouns))
+    return out
+
+
+def _surface_affordances(key: str, cls: str, numbered: bool) -> list[Affordance]:
+    nouns = _words(cls)
+    if cls == "step":
+        return [_aff(_act("stand", key, numbered), [("left_sole", key, "on"), ("right_sole", key, "on")], "standing",
+                     ["standing on the {n}", "stand on the {n}"], nouns),
+                _aff(_act("sit", key, numbered), [("buttocks", key, "on")], "sitting",
+                     ["sitting on the {n}", "sit on the {n}"], nouns)]
+    if cls == "perch":
+        return [_aff(_act("perch", key, numbered), [("buttocks", key, "on")], "sitting",
+                     ["perched on the {n}", "leaning on the {n}", "sitting on the {n}", "resting on the {n}"], nouns)]
+    return [_aff(_act("lean", key, numbered), [("left_hand", key, "on"), ("right_hand", key, "on")], "standing",
+                 ["hands on the {n}", "both hands resting on the {n}", "leaning on the {n}",
+                  "standing at the {n} with both hands on it"], nouns),
+            _aff(_act("touch", key, numbered), [("right_hand", key, "touching")], "standing",
+                 ["hand on the {n}", "touching the {n}"], nouns),
+            _aff(_act("sit_on", key, numbered), [("buttocks", key, "on")], "sitting",
+                 ["sitting on the {n}", "sitting up on the {n}", "perched on the {n}"], nouns)]
+
+
+def _wall_affordances(key: str) -> list[Affordance]:
+    return [_aff(f"lean_{key}", [("back", key, "against")], "leaning",
+                 ["leaning against the {n}", "leaning with the back against the {n}", "back to the {n}"], ("wall",)),
+            _aff(f"push_{key}", [("left_hand", key, "against"), ("right_hand", key, "against")], "standing",
+                 ["hands on the {n}", "palms against the {n}"], ("wall",))]
+
+
+def _bar_affordances(key: str, cls: str) -> list[Affordance]:
+    nouns = _words(cls)
+    return [_aff(f"hold_{key}", [("right_hand", key, "gripping")], "standing",
+                 ["holding the {n}", "gripping the {n}", "hand on the {n}"], nouns),
+            _aff(f"hold_both_{key}", [("left_hand", key, "gripping"), ("right_hand", key, "gripping")], "standing",
+                 ["holding the {n} with both hands", "both hands on the {n}"], nouns)]
