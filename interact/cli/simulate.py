@@ -60,6 +60,8 @@ def run(args: argparse.Namespace) -> int:
     sim.report["source"] = {"result": str(result.folder), "prompt": result.prompt, "candidate":
                             result.best if args.candidate is None else args.candidate}
     out.mkdir(parents=True, exist_ok=True)
+    for f in existing:              # --overwrite: no picture of an earlier run stays beside the new figures
+        (out / f).unlink()
     write_npz(out / "simulation.npz", sim, result.body)
     if not args.no_picture:
         t0 = time.perf_counter()

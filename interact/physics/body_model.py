@@ -159,20 +159,44 @@ def build_body(model, params: dict, density: float = DENSITY) -> PhysicsBody:
 
 def _mass_properties(v_rest: np.ndarray, faces: np.ndarray, vertex_segment: np.ndarray, density: float) -> dict:
     """{segment: (mass, com (3,), inertia about com (3,3), volume)} and {"volume": mesh volume}, from
-    voxels inside the closed rest mesh, each given to its nearest vertex's segment. Cached per shape."""
-    h = hashlib.sha256(np.ascontiguousarray(v_rest).tobytes())
-    h.update(np.ascontiguousarray(faces).tobytes())
-    h.update(np.ascontiguousarray(vertex_segment).tobytes())
-    h.update(repr(density).encode())
-    return _mass_cached(h.hexdigest(), v_rest, faces, vertex_segment, density)
+    voxels inside the closed rest mesh, each given to its nearest vertex's segment. Cached per shape,
+    in memory and on disk (`$INTERACT_CACHE_DIR/physics`)."""
+    import os
+    import tempfile
+
+    from interact.scene.sdf import cache_dir
+
+    h = hashlib.sha256(f"mass-v1-{VOXEL}-{density}".encode())
+    for a in (v_rest, faces, vertex_segment):
+        h.update(np.ascontiguousarray(a).tobytes())
+    key = h.hexdigest()[:32]
+    if key in _MASS_CACHE:
+        return _MASS_CACHE[key]
+    path = cache_dir().parent / "physics" / f"mass_{key}.npz"
+    if path.is_file():
+        with np.load(path) as z:
+            out = {"volume": float(z["volume"])}
+            for s, m, c, i, v in zip(z["segments"], z["mass"], z["com"], z["inertia"], z["seg_volume"]):
+                out[int(s)] = (float(m), c, i, float(v))
+    else:
+        out = _integrate(v_rest, faces, vertex_segment, density)
+        segs = sorted(k for k in out if k != "volume")
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".npz")
+        os.close(fd)
+        np.savez(tmp, volume=out["volume"], segments=np.array(segs), mass=np.array([out[k][0] for k in segs]),
+                 com=np.array([out[k][1] for k in segs]), inertia=np.array([out[k][2] for k in segs]),
+                 seg_volume=np.array([out[k][3] for k in segs]))
+        os.replace(tmp, path)
+    _MASS_CACHE[key] = out
+    return out
 
 
 _MASS_CACHE: dict = {}
 
 
-def _mass_cached(key, v_rest, faces, vertex_segment, density):
-    if key in _MASS_CACHE:
-        return _MASS_CACHE[key]
+def _integrate(v_rest, faces, vertex_segment, density) -> dict:
+    """Voxel integration of the closed rest mesh (see `_mass_properties`)."""
     import open3d as o3d
     import trimesh
     from scipy.spatial import cKDTree
@@ -203,5 +227,4 @@ def _mass_cached(key, v_rest, faces, vertex_segment, density):
         if k != "volume":
             m, com, inertia, vol = out[k]
             out[k] = (m * f, com, inertia * f, vol * f)
-    _MASS_CACHE[key] = out
     return out
