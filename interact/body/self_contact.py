@@ -109,3 +109,59 @@ class SelfContact:
 
     def __call__(self, joints: torch.Tensor) -> torch.Tensor:
         return self.overlap(joints).square().sum(1)
+
+
+# ---------------------------------------------------------------------------------------------
+# surfaces one body part rests on (a hand on the forehead, a foot on the other knee)
+
+# regions of the head, in the head group's rest box (SMPL frame: +Y up, +Z forward, +X the body's
+# left): (height band as a fraction of the box, front only, lateral band as a fraction of the half-width)
+HEAD_REGIONS = {
+    "crown": ((0.85, 1.01), False, None),
+    "forehead": ((0.68, 0.86), True, (0.0, 0.7)),
+    "eyes": ((0.50, 0.68), True, (0.0, 0.75)),
+    "mouth": ((0.16, 0.34), True, (0.0, 0.4)),
+    "chin": ((-0.01, 0.18), True, (0.0, 0.5)),
+    "ear": ((0.38, 0.66), False, (0.78, 1.01)),   # sided
+}
+FRONT_DEPTH = 0.35   # "front": the front 35% of the head's depth
+
+
+def _head_region(v: np.ndarray, ids: np.ndarray, name: str, side: str | None) -> np.ndarray:
+    p = v[ids]
+    lo, hi = p.min(0), p.max(0)
+    u = (p[:, 1] - lo[1]) / max(hi[1] - lo[1], 1e-6)
+    centre_x, half = 0.5 * (lo[0] + hi[0]), max(0.5 * (hi[0] - lo[0]), 1e-6)
+    lateral = (p[:, 0] - centre_x) / half
+    (a, b), front, band = HEAD_REGIONS[name]
+    keep = (u >= a) & (u < b)
+    if front:
+        keep &= p[:, 2] > hi[2] - FRONT_DEPTH * (hi[2] - lo[2])
+    if band is not None:
+        lat = lateral if side == "left" else -lateral if side == "right" else np.abs(lateral)
+        keep &= (lat >= band[0]) & (lat < band[1])
+    return ids[keep]
+
+
+def surface(model, name: str) -> np.ndarray:
+    """Vertex ids of a body surface a part can rest on: any body-part group of the model
+    (`left_knee`, `chest`...), a region of the head (`forehead`, `eyes`, `mouth`, `chin`, `crown`,
+    `left_ear`), or a hip (`left_hip`: the side of the pelvis). Cached per model."""
+    cache = model.__dict__.setdefault("_surface_cache", {})
+    if name in cache:
+        return cache[name]
+    parts = model.parts
+    side, _, base = name.partition("_") if name.startswith(("left_", "right_")) else (None, "", name)
+    v = model.v_template.cpu().numpy()
+    if name in parts:
+        ids = np.asarray(parts[name])
+    elif base in HEAD_REGIONS:
+        ids = _head_region(v, np.asarray(parts["head"]), base, side)
+    elif base == "hip" and side:
+        pelvis = np.asarray(parts["pelvis"])
+        x = v[pelvis, 0] * (1.0 if side == "left" else -1.0)
+        ids = pelvis[x > 0.75 * x.max()]
+    else:
+        raise KeyError(name)
+    cache[name] = ids
+    return ids

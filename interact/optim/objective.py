@@ -10,6 +10,9 @@
 - palm: a hand touching a part's face turns its palm to it (hands on keys rest palm down);
 - limits / pose_reg / hand_reg: anatomical joint limits and regularisers;
 - self_penetration: overlap of the capsules along the limbs and trunk (a hand through a thigh);
+- self-contacts (in `contact`): a body part onto another surface of the body (a hand on the
+  forehead, a foot on the other knee) by the soft closest distance of their vertices, or kept
+  `apart` when the prompt says so; touching is not passing through, so self-penetration stays;
 - text: the pose-text score of the prompt's pose phrases (posecodes matched by meaning), and
   alignment: the wordless pose encoder's cosine to the phrases (smoothed over noisy copies; a
   small secondary weight, since alone it can be gamed).
@@ -40,6 +43,8 @@ PALM_COS = 0.77      # a hand on a face turns its palm to it, within about 40 de
 PALM_LIFT = 0.035    # metres: fingertips on a face keep the palm this close (fingers curved, not on end)
 HANDS_APART = 0.15   # metres between the palms of two hands on one face (side by side, not stacked)
 PALM_PER_METRE = 10.0  # the palm term's cost per metre of palm too high or hands too close
+TOUCH_GAP = 0.004    # metres: a self-contact is met when its surfaces come this close (skin on skin)
+APART = 0.06         # metres: parts the prompt keeps apart ("not touching the face") stay this far
 
 
 def softmin(x: torch.Tensor, tau: float, dim: int = -1) -> torch.Tensor:
@@ -74,6 +79,8 @@ class Objective:
             local = position[t.vertex_ids]
             keep = local >= 0
             self.targets.append((t, torch.as_tensor(local[keep], device=dev), self._group_index(t, keep, dev)))
+        self.touches = [(t, *(torch.as_tensor(position[ids], device=dev) for ids in self._touch_ids(t, vertex_ids)))
+                        for t in problem.touches]
         self.palms = [(t, *(torch.as_tensor(position[ids], device=dev) for ids in t.palm))
                       for t in problem.targets if t.palm is not None and (position[np.concatenate(t.palm)] >= 0).all()]
         # the penetration margin keeps a few millimetres of air, except for the parts meant to
@@ -90,8 +97,26 @@ class Objective:
         # the torso stays near vertical for upright postures and for a back leaning against something
         back_lean = any(t.relation.kind == "against" and base_name(t.body_part) in ("back", "upper_back", "lower_back")
                         for t in problem.targets)
-        self.upright = problem.posture in UPRIGHT or back_lean
+        self.upright = (problem.posture in UPRIGHT and not problem.torso_free) or back_lean
         self.upright_cos = 0.93 if problem.posture in ("sitting", "riding", "kneeling") or back_lean else 0.97  # ~22 / ~14 deg
+
+    @staticmethod
+    def _touch_ids(t, vertex_ids):
+        """The self-contact's vertices this stage sees: the spread-out samples on coarse stages, a
+        denser share of each side on the full mesh."""
+        if vertex_ids is None:
+            return t.ids[:: max(1, len(t.ids) // 200)], t.surface_ids[:: max(1, len(t.surface_ids) // 200)]
+        return t.sample, t.surface_sample
+
+    def touch_distance(self, verts: torch.Tensor) -> torch.Tensor:
+        """(B,) the self-contacts' cost: each part's soft closest distance to its surface beyond
+        TOUCH_GAP, or within APART for parts kept apart."""
+        cost = verts.new_zeros(verts.shape[0])
+        for t, a, b in self.touches:
+            d = torch.cdist(verts[:, a], verts[:, b]).flatten(1)
+            near = softmin(d, tau=0.004)
+            cost = cost + (torch.relu(APART - near) if t.contact.apart else torch.relu(near - TOUCH_GAP))
+        return cost
 
     @staticmethod
     def _group_index(t, keep: np.ndarray, dev):
@@ -127,6 +152,8 @@ class Objective:
             if t.normal is not None and t.relation.kind == "on":   # a support: nothing of it sinks below
                 low = softmin(pts @ t.normal, tau=0.005)
                 on_surface = on_surface + torch.relu(t.top - low) ** 2
+        if self.touches:
+            contact = contact + self.touch_distance(verts)
         terms["contact"] = contact
         palm = zero
         for t, palm_ids, back_ids in self.palms:

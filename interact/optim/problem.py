@@ -8,7 +8,8 @@ import numpy as np
 import torch
 
 from interact.body.parts_vocab import base_name, sided
-from interact.body.self_contact import SelfContact
+from interact.body.self_contact import SelfContact, surface
+from interact.body.subset import even_subset
 from interact.errors import InteractError
 
 SUPPORT_POSTURE = {"buttocks": "sitting", "back": "lying", "upper_back": "lying", "belly": "lying", "chest": "lying",
@@ -42,6 +43,25 @@ class ContactTarget:
         return base_name(self.body_part) in SUPPORT_POSTURE and self.relation.kind == "on"
 
 
+@dataclass
+class TouchTarget:
+    """A body part that must rest on (or, `apart`, stay off) another surface of the same body."""
+
+    contact: object           # the parsed SelfContact
+    ids: np.ndarray           # full-mesh vertex ids of the moving part
+    surface_ids: np.ndarray   # ... of the surface it rests on
+    sample: np.ndarray        # a few of `ids`, spread out (the coarse stages' contact term)
+    surface_sample: np.ndarray
+
+    @property
+    def name(self) -> str:
+        return f"{self.contact.body_part} {'off' if self.contact.apart else 'on'} {self.contact.surface}"
+
+
+HEAD_SURFACES = ("head", "face", "neck", "forehead", "eyes", "mouth", "chin", "crown", "left_ear", "right_ear")
+TOUCH_SAMPLE = 40   # vertices of each side of a self-contact the optimiser compares
+
+
 class Problem:
     """Everything fixed during one optimisation: the body, the scene's grids, the targets, the text."""
 
@@ -53,7 +73,11 @@ class Problem:
         self.scene_grid = scene.sdf_grid(device)
         self.targets: list[ContactTarget] = []
         parts = body.parts
+        self.touches = self._touches(intent, body)
         self.implied = self._implied_relations(intent, scene)
+        # a foot resting on the body (a tree pose, an ankle on a knee) is not on the floor
+        lifted = {t.contact.body_part.split("_", 1)[0] for t in self.touches if not t.contact.apart
+                  and base_name(t.contact.body_part) in ("foot", "sole", "heel", "toes")}
         for rel in list(intent.relations) + self.implied:
             mesh = scene.part_mesh(rel.object_part)
             normal = scene.part_normal(rel.object_part)
@@ -62,6 +86,8 @@ class Problem:
                 top = float((np.asarray(mesh.vertices) @ normal).max())
                 normal = torch.as_tensor(normal, dtype=torch.float32, device=self.device)
             for bp in sided(rel.body_part):
+                if base_name(bp) in ("sole", "foot", "heel") and bp.split("_", 1)[0] in lifted:
+                    continue
                 if bp not in parts:
                     raise InteractError(f"body part {bp!r} is not defined for this body model")
                 self.targets.append(ContactTarget(
@@ -73,12 +99,17 @@ class Problem:
                     palm=self._palm(body, bp) if rel.kind in SIDED_KINDS and normal is not None else None))
         self.posture = intent.posture or self._posture_from_support()
         phrases = list(intent.pose_phrases)
+        rules = [(p["id"], p["clause"]) for p in getattr(intent, "posecodes", [])]
+        if any(t.contact.surface in HEAD_SURFACES and not t.contact.apart for t in self.touches):
+            rules.append(("head_upright", "(a hand goes to the head, the head stays up)"))
         self.text = None
         self.align = None
-        if phrases:
+        if phrases or rules:
             from interact.text.pose.score import TextScore
 
-            self.text = TextScore.from_phrases(phrases)
+            actions = {a["action"] for a in getattr(intent, "actions", [])}
+            self.text = TextScore.from_phrases(phrases, extra=rules, allowed=actions)
+            phrases = phrases or [c for _, c in rules]
             # secondary term: the wordless pose encoder (OOHMG-style), smoothed over noisy copies
             from interact.text.pose.alignment import AlignmentModel
             from interact.text.language.encoder import encode
@@ -92,6 +123,31 @@ class Problem:
                                        [np.zeros(0, dtype=np.int64)])
         sole_ids = [parts["left_sole"], parts["right_sole"]]
         self.sole_ids = np.concatenate(sole_ids)
+        self.touch_ids = np.concatenate([np.concatenate([t.sample, t.surface_sample]) for t in self.touches] or
+                                        [np.zeros(0, dtype=np.int64)])
+        # the upright rule gives way when the text asks for the torso off vertical ("bending forward")
+        from interact.text.pose.posecodes import TORSO_OFF_VERTICAL
+
+        self.torso_free = self.text is not None and any(
+            not s.negated and set(s.ids) & TORSO_OFF_VERTICAL for s in self.text.posecodes)
+
+    @staticmethod
+    def _touches(intent, body) -> list[TouchTarget]:
+        """The prompt's self-contacts as vertex sets of this body (a part the model lacks is an error)."""
+        out = []
+        v = body.v_template.cpu().numpy()
+        for c in getattr(intent, "self_contacts", []):
+            try:
+                ids, other = surface(body, c.body_part), surface(body, c.surface)
+            except KeyError as exc:
+                raise InteractError(f"self-contact '{c.body_part} on {c.surface}': the body model has no "
+                                    f"part {exc.args[0]!r}") from None
+            if len(ids) == 0 or len(other) == 0:
+                raise InteractError(f"self-contact '{c.body_part} on {c.surface}': no vertices on this body model")
+            sample = ids[even_subset(v[ids], TOUCH_SAMPLE)]
+            other_sample = other[even_subset(v[other], TOUCH_SAMPLE)]
+            out.append(TouchTarget(c, np.asarray(ids), np.asarray(other), sample, other_sample))
+        return out
 
     @staticmethod
     def _groups(body, body_part: str, ids: np.ndarray) -> list | None:

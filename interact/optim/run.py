@@ -50,7 +50,8 @@ class Result:
                                              "self_penetration", "requested_contact_accuracy")}
             | {"text_score": best.get("text_score")},
             "checks": {"passed": best["checks_passed"], "total": best["checks_total"],
-                       "relations": best["relations"], "posecodes": best["posecodes"]},
+                       "relations": best["relations"], "posecodes": best["posecodes"],
+                       "self_contacts": best.get("self_contacts", [])},
             "terms": best["terms"],
             "stages": self.stages,
             "top_k": [{"candidate": r["candidate"], "checks_passed": r["checks_passed"], "total": r["total"]}
@@ -69,6 +70,10 @@ class Result:
         for r in b["relations"]:
             mark = "ok " if r["holds"] else "MISS"
             lines.append(f"  [{mark}] {r['body_part']} {r['kind']} {r['object_part']}  ({100 * r['distance']:.1f} cm)")
+        for t in b.get("self_contacts", []):
+            mark = "ok " if t["holds"] else "MISS"
+            lines.append(f"  [{mark}] {t['body_part']} {'off' if t['apart'] else 'on'} {t['surface']}  "
+                         f"({100 * t['distance']:.1f} cm)")
         for p in b["posecodes"]:
             mark = "ok " if p["holds"] else "MISS"
             lines.append(f"  [{mark}] {p['text']}  (from '{p['phrase']}')")

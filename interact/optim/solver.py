@@ -122,7 +122,7 @@ def stage_subset(problem, n: int, per_part: int = 48) -> np.ndarray:
     over each contact part (so every target and the soles stay represented)."""
     body = problem.body
     parts = {t.body_part for t in problem.targets} | {"left_sole", "right_sole"}
-    return np.unique(np.concatenate([body.even_subset(n), problem.palm_ids] +
+    return np.unique(np.concatenate([body.even_subset(n), problem.palm_ids, problem.touch_ids] +
                                     [body.even_subset(per_part, p) for p in sorted(parts)]))
 
 

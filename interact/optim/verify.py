@@ -9,6 +9,8 @@ import torch
 from interact import measure
 from interact.result import rank
 
+SELF_APART = 0.05   # metres: "not touching the face" holds beyond this
+
 
 def verify_candidates(problem, verts: torch.Tensor, joints: torch.Tensor, terms: dict, total: torch.Tensor) -> list[dict]:
     """One row per candidate: metrics, each relation's distance and whether it holds, each
@@ -23,11 +25,15 @@ def verify_candidates(problem, verts: torch.Tensor, joints: torch.Tensor, terms:
             per_side = np.max([np.maximum(t.grid(verts[:, torch.as_tensor(ids)]).cpu().numpy().min(1), 0.0)
                                for ids in (t.groups or [t.vertex_ids])], axis=0)
             rel_dist[key] = np.maximum(rel_dist.get(key, per_side), per_side)  # every side must touch
+        touch_dist = [(t, self_contact_distance(verts, t.ids, t.surface_ids)) for t in problem.touches]
     rows = []
     for b in range(verts.shape[0]):
         relations = [{"body_part": k[0], "object_part": k[1], "kind": k[2], "distance": round(float(v[b]), 4),
                       "holds": bool(v[b] <= measure.CONTACT_TOLERANCE)} for k, v in rel_dist.items()]
         posecodes = problem.text.check(joints, index=b) if problem.text is not None else []
+        touches = [{"body_part": t.contact.body_part, "surface": t.contact.surface, "apart": t.contact.apart,
+                    "distance": round(float(d[b]), 4), "holds": bool(touch_holds(float(d[b]), t.contact.apart))}
+                   for t, d in touch_dist]
         nc = measure.non_collision(d_scene[b])
         pen = measure.penetration(d_scene[b])
         rows.append({
@@ -42,11 +48,29 @@ def verify_candidates(problem, verts: torch.Tensor, joints: torch.Tensor, terms:
             "requested_contact_accuracy": measure.requested_contact_accuracy([r["distance"] for r in relations]),
             "relations": relations,
             "posecodes": posecodes,
+            "self_contacts": touches,
             "checks_passed": sum(r["holds"] for r in relations) + sum(p["holds"] for p in posecodes)
-            + int(nc >= measure.NON_COLLISION_MIN),
-            "checks_total": len(relations) + len(posecodes) + 1,
+            + sum(t["holds"] for t in touches) + int(nc >= measure.NON_COLLISION_MIN),
+            "checks_total": len(relations) + len(posecodes) + len(touches) + 1,
         })
     return rows
+
+
+def self_contact_distance(verts: torch.Tensor, ids: np.ndarray, surface_ids: np.ndarray, chunk: int = 512) -> np.ndarray:
+    """(B,) closest distance on the full mesh between a body part's vertices and a surface of the
+    same body (every vertex of the part against every vertex of the surface, in chunks)."""
+    a = verts[:, torch.as_tensor(ids)]
+    best = None
+    for k in range(0, len(surface_ids), chunk):
+        b = verts[:, torch.as_tensor(surface_ids[k:k + chunk])]
+        d = torch.cdist(a, b).flatten(1).amin(1)
+        best = d if best is None else torch.minimum(best, d)
+    return best.cpu().numpy()
+
+
+def touch_holds(distance: float, apart: bool) -> bool:
+    """A self-contact holds within the contact tolerance; parts kept apart, beyond SELF_APART."""
+    return distance > SELF_APART if apart else distance <= measure.CONTACT_TOLERANCE
 
 
 def rank_candidates(rows: list[dict]) -> list[int]:

@@ -51,7 +51,7 @@ HELDOUT = {
 "bent forward at the waist":"bending_forward","arms crossed over the chest":"arms_crossed","kneels on both knees":"kneeling",
 "raising the left knee":"left_knee_raised","legs spread far apart":"feet_wide_apart","palms pressed together":"hands_together",
 "touching his toes":"touching_toes","left arm hanging loosely by the side":"left_arm_down","stepping into a lunge with the right leg":"lunging_right",
-"standing tall":"standing","reaching up to the ceiling with the left hand":"left_arm_raised","hand on the chin thinking":"left_hand_near_face|right_hand_near_face",
+"standing tall":"standing","reaching up to the ceiling with the left hand":"left_arm_raised","hand on the chin thinking":"right_hand_near_face",
 "sitting cross-legged on the floor":"sitting_on_ground","both hands behind the back":"left_hand_behind+right_hand_behind",
 }
 

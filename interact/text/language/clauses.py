@@ -39,13 +39,19 @@ class Fragment:
         return [i for i, t in enumerate(self.tokens) if t not in V.STOPWORDS]
 
 
+# single-word body-part names: an -ing verb right after one has that part for subject ("hands resting")
+BODY_NOUNS = frozenset(w for sing, plur in V.BODY_WORDS.values() for w in sing + plur if " " not in w)
+
+
 def _verb_starts(piece: str, keep: set[str]) -> list[int]:
     """Char offsets in `piece` where a second -ing verb starts a new clause ("standing next to the
-    bike holding the handlebar"): an -ing word after a content word, not one of the scene's words."""
+    bike holding the handlebar"): an -ing word after a content word, not one of the scene's words,
+    and not right after a body part, whose verb it is ("both hands resting on its top")."""
     words = list(WORD.finditer(piece.lower()))
     return [w.start() for k, w in enumerate(words)
             if k > 0 and w.group().endswith("ing") and len(w.group()) > 5 and w.group() not in keep
-            and words[k - 1].group() not in V.STOPWORDS and words[k - 1].group() not in V.NEGATION]
+            and words[k - 1].group() not in V.STOPWORDS and words[k - 1].group() not in V.NEGATION
+            and words[k - 1].group() not in BODY_NOUNS]
 
 
 def fragments(prompt: str, keep: set[str] = frozenset()) -> list[Fragment]:

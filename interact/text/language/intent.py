@@ -18,6 +18,19 @@ class Relation:
 
 
 @dataclass
+class SelfContact:
+    """A body part resting on another part of the same body: `body_part` (a sided part name) on
+    `surface` (an `interact.body.self_contact.surface` name: a part, a head region, a hip);
+    `apart`: the prompt says they must not touch ("not touching the face")."""
+
+    body_part: str
+    surface: str
+    apart: bool = False
+    clause: str = ""
+    source: str = "explicit"   # "explicit" (named in words) or "action" (from the action library)
+
+
+@dataclass
 class Intent:
     """What a prompt asks for, in terms the optimiser and the report use."""
 
@@ -28,6 +41,11 @@ class Intent:
     pose_phrases: list[str] = field(default_factory=list)
     unknown: list[str] = field(default_factory=list)
     warnings: list[str] = field(default_factory=list)
+    self_contacts: list[SelfContact] = field(default_factory=list)
+    actions: list[dict] = field(default_factory=list)       # {action, clause, matched, similarity, side}
+    props: list[str] = field(default_factory=list)          # hand-held objects the scene does not have
+    suggestions: dict[str, list[str]] = field(default_factory=dict)   # not understood -> nearest actions
+    posecodes: list[dict] = field(default_factory=list)     # {id, clause}: asked by a rule ("held wide")
 
     def to_dict(self) -> dict:
         d = asdict(self)

@@ -51,7 +51,7 @@ class Matcher:
             word = self.v.common[ci]
             if j - i <= 2 and cs >= T_MISSING and ns < T_NAME and cs > max(ns, bs) + 0.1 and not verb \
                     and word not in self.s.scene_words and not set(text.split()) <= self.s.scene_words:
-                m = Mention("missing", i, j, cs, text, target=word)
+                m = Mention("prop" if word in V.PROPS else "missing", i, j, cs, text, target=word)
             if m:
                 cands.setdefault(id(f), []).append(m)
         for f in frags:

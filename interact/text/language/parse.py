@@ -39,9 +39,14 @@ from interact.errors import InteractError
 from interact.text.language import tuning as T
 from interact.text.language import vocab as V
 from interact.text.language.clauses import WORD, Mention, facing_of, preposition
-from interact.text.language.intent import Intent, Relation
+from interact.text.language import self_touch
+from interact.text.language.intent import Intent, Relation, SelfContact
 from interact.text.language.lexicon import FloorOnly, as_words
 from interact.text.language.matching import Matcher
+from interact.text.pose.actions import load as ACTIONS
+from interact.text.pose.score import TextScore, best_action, nearest_actions
+
+WIDE = frozenset({"wide", "widely", "spread", "apart"})
 
 
 @dataclass
@@ -58,6 +63,8 @@ class _Clause:
     posture: str | None
     p_score: float
     facing: str | None
+    props: list[Mention] = field(default_factory=list)
+    touches: bool = False   # the clause asks for a self-contact
 
 
 @dataclass
@@ -74,12 +81,14 @@ class _State:
     previous: set[str] = field(default_factory=set)    # objects the last clause named
     before: set[str] = field(default_factory=set)      # ... and the one before it (for the clause now read)
     all_places: set[str] = field(default_factory=set)  # objects named only as where the body is ("at the table")
+    wide: list[str] = field(default_factory=list)       # clauses with a spreading word ("held wide")
 
 
 # ---------------------------------------------------------------------------------------------
 # reading a clause
 
 def _read_clause(p: Matcher, text: str, tokens: list[str], mentions: list[Mention], emb) -> _Clause:
+    """The clause's mentions by kind, its negation, facing and the posture it states."""
     bodies = [m for m in mentions if m.kind == "body"]
     objs = [m for m in mentions if m.kind == "scene"]
     posture, p_score = p.posture_of(emb)
@@ -92,7 +101,8 @@ def _read_clause(p: Matcher, text: str, tokens: list[str], mentions: list[Mentio
     if len(bodies) >= 2 and not objs:   # "hands on the knees": a body-body contact states no posture
         p_score = 0.0
     return _Clause(text, tokens, emb, bodies, objs, [m for m in mentions if m.kind == "missing"],
-                   any(t in V.NEGATION or t.endswith("n't") for t in tokens), posture, p_score, facing_of(tokens))
+                   any(t in V.NEGATION or t.endswith("n't") for t in tokens), posture, p_score, facing_of(tokens),
+                   [m for m in mentions if m.kind == "prop"])
 
 
 def _take_affordance(p: Matcher, st: _State, i: int, score: float, clause: str, bodies=(), strict: bool = False,
@@ -126,6 +136,41 @@ def _take_affordance(p: Matcher, st: _State, i: int, score: float, clause: str, 
 
 # ---------------------------------------------------------------------------------------------
 # clause steps: each takes the clause (returns True) or leaves it to the next
+
+def _note_props(p: Matcher, st: _State, c: _Clause) -> bool:
+    """ "holding a phone to the ear": a hand-held object is a prop, never looked for in the scene."""
+    for m in c.props:
+        note = f"{m.target}: held object, not in the scene"
+        if note not in st.intent.props:
+            st.intent.props.append(note)
+            st.intent.warnings.append(note)
+    return False
+
+
+def _action_naming_things(p: Matcher, st: _State, c: _Clause) -> bool:
+    """ "standing in the yoga tree pose": an action of the library explains words that would
+    otherwise name a missing object."""
+    if not c.missing or c.objs:
+        return False
+    a = best_action(c.text)
+    if a is None or a.similarity < T.T_ACTION:
+        return False
+    st.intent.pose_phrases.append(c.text)
+    if c.p_score >= T.T_POSTURE:
+        st.stated.append((c.p_score, c.posture, c.text))
+    return True
+
+
+def _self_contact(p: Matcher, st: _State, c: _Clause) -> bool:
+    """ "hands on the knees", "covering the eyes with both hands": body part on body part (the
+    clause is read on, for its pose phrase)."""
+    if c.objs or c.missing:
+        return False
+    found = self_touch.read(c.tokens, c.bodies, c.negated, c.text)
+    c.touches = bool(found)
+    st.intent.self_contacts += found
+    return False
+
 
 def _warn_missing(p: Matcher, st: _State, c: _Clause) -> bool:
     """A clause naming an object the scene lacks gets a warning (and is read on)."""
@@ -197,7 +242,11 @@ def _explicit_contact(p: Matcher, st: _State, c: _Clause) -> bool:
         i = p.affordance_with(st.explicit[n_explicit:], c.emb)
         if i >= 0:
             _take_affordance(p, st, i, s, c.text, c.bodies, strict=True)
-    if c.p_score >= T.T_POSTURE_EXPLICIT:   # "feet on the floor" is near "on his feet": no posture
+    # "feet on the floor" is near "on his feet": no posture; "both hands resting on its top": the
+    # hands rest, not the body (a clause whose subject is a body part states no body posture)
+    content = [k for k, t in enumerate(c.tokens) if t not in V.STOPWORDS]
+    part_subject = bool(content) and any(b.start <= content[0] < b.end for b in c.bodies)
+    if c.p_score >= T.T_POSTURE_EXPLICIT and not part_subject:
         st.stated.append((c.p_score, c.posture, c.text))
     return True
 
@@ -251,19 +300,75 @@ def _stated_posture(p: Matcher, st: _State, c: _Clause) -> bool:
 def _pose_or_unknown(p: Matcher, st: _State, c: _Clause) -> bool:
     """The rest: a pose description for the pose-text score, or not understood."""
     pose_like = float((p.v.pose_emb @ c.emb).max())
-    if (c.bodies or pose_like >= T.T_POSE) and not c.objs:
+    if (c.bodies or c.touches or pose_like >= T.T_POSE) and not c.objs:
         st.intent.pose_phrases.append(c.text)
+    elif not c.objs and (a := best_action(c.text)) is not None and a.similarity >= T.T_ACTION:
+        st.intent.pose_phrases.append(c.text)   # "conducting an orchestra": an action of the library
     else:
         st.intent.unknown.append(c.text)
     return True
 
 
-_CLAUSE_STEPS = (_warn_missing, _negated, _names_missing_object, _remember_objects, _body_on_body,
-                 _explicit_contact, _affordance, _stated_posture, _pose_or_unknown)
+_CLAUSE_STEPS = (_note_props, _action_naming_things, _warn_missing, _self_contact, _negated, _names_missing_object,
+                 _remember_objects, _body_on_body, _explicit_contact, _affordance, _stated_posture, _pose_or_unknown)
 
 
 # ---------------------------------------------------------------------------------------------
 # after the clauses
+
+def _find_actions(st: _State) -> list:
+    """Library actions the pose phrases name; their postures are implied (a stated one wins)."""
+    if not st.intent.pose_phrases:
+        return []
+    found = TextScore.from_phrases(st.intent.pose_phrases).actions
+    st.implied += [p for p in (ACTIONS()[a.action].body_posture for a in found) if p]
+    return found
+
+
+def _accept_actions(st: _State, found: list) -> None:
+    """Keep the actions that fit the prompt: their posture goes with the chosen one, and a clause
+    that names its own self-contact keeps an action only if it moves the same part ("left foot
+    on the right thigh" is not "hand on the thigh"). Their touches become self-contacts; what
+    is still not understood gets the three nearest actions."""
+    intent = st.intent
+    explicit = list(intent.self_contacts)
+    for a in found:
+        posture = ACTIONS()[a.action].body_posture
+        if posture and intent.posture and posture != intent.posture \
+                and frozenset((posture, intent.posture)) not in T.COMPATIBLE_POSTURES:
+            continue
+        said = [x for x in explicit if x.clause in a.clause or a.clause in x.clause]
+        if said and not {family(b) for b, _ in a.touches} & {family(x.body_part) for x in said}:
+            continue
+        intent.actions.append({"action": a.action, "clause": a.clause, "matched": a.matched,
+                               "similarity": round(a.similarity, 4), "side": a.side})
+        have = {x.body_part for x in explicit}
+        for body_part, surface in a.touches:
+            if body_part not in have and not any((x.body_part, x.surface) == (body_part, surface)
+                                                 for x in intent.self_contacts):
+                intent.self_contacts.append(SelfContact(body_part, surface, False, a.clause, "action"))
+    allowed = {a["action"] for a in intent.actions}
+    ts = TextScore.from_phrases(intent.pose_phrases, allowed=allowed) if intent.pose_phrases else TextScore()
+    for clause in intent.unknown + [u for u in ts.unmatched if u not in intent.unknown]:
+        near = [name for name, _ in nearest_actions(clause)]
+        intent.suggestions[clause] = near
+        intent.warnings.append(f"'{clause}' is not understood; nearest known actions: {', '.join(near)}")
+
+
+def _held_wide(st: _State, relations: list[Relation]) -> None:
+    """ "the paddle held wide": a clause with a spreading word, and both hands on one thing, sets
+    the hands apart."""
+    by_part: dict[str, set[str]] = {}
+    for r in relations:
+        if family(r.body_part) == "hand":
+            by_part.setdefault(r.object_part, set()).update(
+                {"left", "right"} if split_part(r.body_part)[1] == "both" else {split_part(r.body_part)[1]})
+    if not any(sides >= {"left", "right"} for sides in by_part.values()):
+        return
+    for clause in st.wide:
+        if not any(x["id"] == "hands_wide" for x in st.intent.posecodes):
+            st.intent.posecodes.append({"id": "hands_wide", "clause": clause})
+
 
 def _choose_posture(st: _State) -> None:
     """A stated posture (best score) beats one an affordance implies."""
@@ -374,12 +479,17 @@ def _parse(p: Matcher, prompt: str) -> Intent:
     embs = p.encode([c for c, _, _ in clauses])
     for (text, tokens, mentions), emb in zip(clauses, embs):
         c = _read_clause(p, text, tokens, mentions, emb)
+        if set(tokens) & WIDE:
+            st.wide.append(text)
         for step in _CLAUSE_STEPS:
             if step(p, st, c):
                 break
+    found = _find_actions(st)
     _choose_posture(st)
+    _accept_actions(st, found)
     _settle_tentative(st)
     relations = _merge_relations(st)
+    _held_wide(st, relations)
     if not st.support_blocked:
         relations += _support(p, st.intent, relations, prompt, st.all_places)
     seen = set()

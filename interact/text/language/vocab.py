@@ -29,6 +29,11 @@ BODY_WORDS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "heel": (("heel",), ("heels",)),
     "toes": (("toe",), ("toes",)),
     "head": (("head",), ()),
+    "forehead": (("forehead", "brow"), ()),
+    "eyes": (("eye",), ("eyes",)),
+    "ear": (("ear",), ("ears",)),
+    "mouth": (("mouth", "lips"), ()),
+    "chin": (("chin",), ()),
     "face": (("face",), ()),
     "neck": (("neck",), ()),
     "chest": (("chest",), ()),
@@ -73,7 +78,7 @@ COMMON_OBJECTS = (
     "bench", "piano", "keyboard", "guitar", "violin", "drum", "bike", "bicycle", "motorbike",
     "horse", "car", "boat", "canoe", "kayak", "paddle", "oar", "bridge", "railing", "stairs",
     "ladder", "wall", "door", "window", "shelf", "cupboard", "fridge", "oven", "sink", "bathtub",
-    "toilet", "shower", "computer", "laptop", "phone", "book", "cup", "bottle", "ball", "box",
+    "toilet", "shower", "computer", "laptop", "phone", "book", "cup", "bottle", "ball", "box", "camera", "mug",
     "bag", "umbrella", "tree", "rock", "river", "sea", "pool", "grass", "sand", "treadmill",
     "swing", "hammock", "skateboard", "surfboard", "tent", "fence", "pole", "rope", "dog", "cat",
 )
@@ -91,6 +96,11 @@ KIND_WORDS = {
     "touching": ("touching", "tapping", "brushing"),
     "against": ("against", "pressed against", "leaning against"),
 }
+
+# hand-held things: named in a prompt, they are props the hands hold, never scene objects to find
+PROPS = frozenset({"phone", "cup", "mug", "glass", "bottle", "ball", "book", "camera", "umbrella", "bag", "pen",
+                   "racket", "bat", "sword", "microphone", "flag", "newspaper", "map", "box", "rope", "bow",
+                   "frisbee", "baton", "torch", "flashlight", "coffee", "drink", "sandwich", "apple", "toothbrush"})
 
 # closed word sets for rules
 # a preposition before an object: contact ("on the bridge") or only a place ("at the piano", "next to ...")

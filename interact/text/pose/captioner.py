@@ -134,6 +134,7 @@ PLAIN: dict[str, list[str]] = {
     "hands_together": ["the hands are together", "hands touching each other", "the hands are joined"],
     "hands_shoulder_width": ["the hands are shoulder-width apart"],
     "hands_spread_wide": ["the hands are spread wide apart", "the hands are far apart"],
+    "hands_wide": ["the hands are held wide apart", "the hands are well apart"],
     "feet_together": ["the feet are together", "feet side by side, close together"],
     "feet_shoulder_width": ["the feet are shoulder-width apart", "feet hip-width apart"],
     "feet_wide_apart": ["the feet are wide apart", "legs spread wide", "a wide stance"],

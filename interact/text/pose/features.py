@@ -137,7 +137,6 @@ QUANTITIES: dict[str, Quantity] = {
     "hip_angle": Quantity(lambda F_, s: angle(F_.up, F_.s(s, "knee") - F_.s(s, "hip")), "deg", True),
     # limb directions (unit vectors, memoised) and their components
     "arm_dir": Quantity(lambda F_, s: unit(F_.s(s, "wrist") - F_.s(s, "shoulder")), "cos", True),
-    "upper_arm_dir": Quantity(lambda F_, s: unit(F_.s(s, "elbow") - F_.s(s, "shoulder")), "cos", True),
     "thigh_dir": Quantity(lambda F_, s: unit(F_.s(s, "knee") - F_.s(s, "hip")), "cos", True),
     "shin_dir": Quantity(lambda F_, s: unit(F_.s(s, "ankle") - F_.s(s, "knee")), "cos", True),
     "arm_up": Quantity(lambda F_, s: quantity(F_, "arm_dir", s)[:, 2], "cos"),
@@ -167,6 +166,8 @@ QUANTITIES: dict[str, Quantity] = {
     "wrist_to_knee": Quantity(lambda F_, s: norm(F_.s(s, "wrist") - F_.s(s, "knee")), "m"),
     "wrist_to_ankle": Quantity(lambda F_, s: norm(F_.s(s, "wrist") - F_.s(s, "ankle")), "m"),
     "wrist_to_crown": Quantity(lambda F_, s: norm(F_.s(s, "wrist") - (F_.p("head") + _offset(F_, F_.up, 0.10))), "m"),
+    "wrist_to_chest_front": Quantity(lambda F_, s: norm(F_.s(s, "wrist") - (
+        F_.p("spine3") + _offset(F_, F_.up, 0.08) + _offset(F_, F_.forward, 0.20))), "m"),
     "wrist_to_other_elbow": Quantity(lambda F_, s: norm(F_.s(s, "wrist") - F_.s(OTHER[s], "elbow")), "m"),
     # legs
     "knee_over_hip": Quantity(lambda F_, s: F_.s(s, "knee")[:, 2] - F_.s(s, "hip")[:, 2], "m"),
@@ -178,6 +179,7 @@ QUANTITIES: dict[str, Quantity] = {
     # the torso
     "torso_up": Quantity(lambda F_, s: F_.up[:, 2], "cos"),
     "torso_lean": Quantity(lambda F_, s: dot(F_.up, F_.forward_h), "cos"),
+    "head_up": Quantity(lambda F_, s: dot(unit(F_.p("head") - F_.p("neck")), F_.up), "cos"),
     "chest_up": Quantity(lambda F_, s: F_.forward[:, 2], "cos"),
     # the side `s` faces down (lying on it)
     "side_down": Quantity(lambda F_, s: F_.left[:, 2] * (1.0 if s == "right" else -1.0), "cos"),

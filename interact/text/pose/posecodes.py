@@ -62,6 +62,8 @@ SIDED_ROWS = (
      (("<", 0.14),)),
     ("{s}_hand_near_foot", "position", "{s}_hand_place", "the {s} hand touches the {s} foot", "{s}_arm", "wrist_to_ankle",
      (("<", 0.18),)),
+    ("{s}_hand_at_chest", "position", "{s}_hand_place", "the {s} hand is in front of the chest", "{s}_arm",
+     "wrist_to_chest_front", (("<", 0.12),)),
     # arm directions
     ("{s}_arm_up", "orientation", "{s}_arm_dir", "the {s} arm points up", "{s}_arm", "arm_up", ((">", 0.75),)),
     ("{s}_arm_down", "orientation", "{s}_arm_dir", "the {s} arm hangs down", "{s}_arm", "arm_up", (("<", -0.8),)),
@@ -101,6 +103,8 @@ CENTRAL_ROWS = (
      ((">", 0.28), ("<", 0.5))),
     ("hands_spread_wide", "distance", "both", "hands_dist", "the hands are spread wide apart", None, "hands_apart",
      ((">", 1.1),)),
+    ("hands_wide", "distance", "both", "hands_dist", "the hands are held wide apart", None, "hands_apart",
+     ((">", 0.6),)),
     ("feet_together", "distance", "both", "feet_dist", "the feet are together", None, "feet_apart", (("<", 0.14),)),
     ("feet_shoulder_width", "distance", "both", "feet_dist", "the feet are shoulder-width apart", None, "feet_apart",
      ((">", 0.26), ("<", 0.48))),
@@ -114,6 +118,7 @@ CENTRAL_ROWS = (
     ("torso_lean_back", "orientation", None, "torso_lean", "the torso leans back", "torso", "torso_lean", (("<", -0.3),)),
     ("facing_up", "orientation", None, "facing", "the chest faces up", "torso", "chest_up", ((">", 0.7),)),
     ("facing_down", "orientation", None, "facing", "the chest faces down", "torso", "chest_up", (("<", -0.7),)),
+    ("head_upright", "orientation", None, "head_dir", "the head is upright", "head", "head_up", ((">", 0.9),)),
     ("pelvis_on_ground", "contact", None, "pelvis_ground", "the buttocks are on the ground", "torso", "pelvis_height",
      (("<", 0.14),)),
     ("head_on_ground", "contact", None, "head_ground", "the head is on the ground", "torso", "head_height", (("<", 0.15),)),
@@ -263,3 +268,10 @@ def conflicts(a: str, b: str) -> bool:
     """True when two posecodes cannot both hold (same exclusive group)."""
     pa, pb = POSECODES[a], POSECODES[b]
     return a != b and pa.group is not None and pa.group == pb.group
+
+
+# posecodes that need the torso away from vertical: the optimiser's upright rule gives way to them
+TORSO_OFF_VERTICAL = frozenset({
+    "torso_horizontal", "torso_lean_forward", "torso_lean_back", "facing_up", "facing_down", "bending_forward",
+    "all_fours", "lying_on_back", "lying_on_front", "lying_on_left_side", "lying_on_right_side",
+})

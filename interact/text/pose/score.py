@@ -75,7 +75,7 @@ CONCEPTS: dict[str, tuple[str, str, list[str]]] = {
         "sitting upright on a stool",
     ]),
     "sitting_ground": ("sitting_on_ground", "both", [
-        "sitting on the floor", "sitting on the ground", "sitting cross-legged", "sitting with legs stretched out",
+        "sitting on the floor", "sitting on the ground", "sitting with legs stretched out",
     ]),
     "standing": ("standing", "both", [
         "standing", "standing up", "standing upright", "standing straight", "upright stance", "stand tall",
@@ -103,7 +103,6 @@ CONCEPTS: dict[str, tuple[str, str, list[str]]] = {
         "bending forward", "bending over", "bent over at the waist", "leaning forward", "bowing", "bending down",
         "stooping", "folding forward at the hips",
     ]),
-    "touching_toes": ("touching_toes", "both", ["touching the toes", "reaching down to the feet", "touching the feet"]),
     "arms_crossed": ("arms_crossed", "both", [
         "arms crossed", "crossing the arms", "arms folded across the chest", "folding the arms", "with crossed arms",
     ]),
@@ -121,8 +120,8 @@ CONCEPTS: dict[str, tuple[str, str, list[str]]] = {
     "feet_shoulder": ("feet_shoulder_width", "both", ["feet shoulder-width apart", "feet hip-width apart"]),
     "feet_together": ("feet_together", "both", ["feet together", "legs together", "feet side by side", "heels together"]),
     "hand_near_face": ("{s}_hand_near_face", "any", [
-        "hand on the face", "touching the face", "hand near the face", "hand to the mouth", "hand on the chin",
-        "thinking pose", "covering the face", "holding a phone to the ear", "hand to the forehead",
+        "hand on the face", "touching the face", "hand near the face", "hand by the cheek",
+        "hand to the forehead",
     ]),
     "hand_on_head": ("{s}_hand_on_head", "any", [
         "hand on the head", "hands on top of the head", "hands behind the head", "scratching the head",
@@ -154,6 +153,24 @@ CONCEPTS: dict[str, tuple[str, str, list[str]]] = {
     "arm_horizontal": ("{s}_arm_horizontal", "any", ["arm held level", "arm horizontal", "arm parallel to the floor"]),
 }
 
+# modifier word -> {posecode: the posecode it becomes} ("{s}": either side)
+MODIFIERS = {
+    "wide": {"hands_shoulder_width": "hands_wide", "hands_together": "hands_shoulder_width",
+             "feet_shoulder_width": "feet_wide_apart", "feet_together": "feet_shoulder_width"},
+    "spread": {"hands_shoulder_width": "hands_wide", "feet_shoulder_width": "feet_wide_apart"},
+    "fully": {"{s}_knee_bent": "{s}_knee_fully_bent", "{s}_knee_right_angle": "{s}_knee_fully_bent",
+              "{s}_hip_bent": "{s}_hip_right_angle"},
+    "deep": {"{s}_knee_bent": "{s}_knee_fully_bent"},
+    "straight": {"{s}_knee_bent": "{s}_knee_straight", "{s}_elbow_bent": "{s}_elbow_straight",
+                 "{s}_hip_bent": "{s}_hip_straight"},
+    "high": {"{s}_hand_shoulder_height": "{s}_hand_above_head", "{s}_foot_raised": "{s}_leg_raised"},
+    "low": {"{s}_hand_shoulder_height": "{s}_hand_low", "pelvis_high": "pelvis_low"},
+    "slightly": {"{s}_knee_fully_bent": "{s}_knee_bent", "{s}_elbow_right_angle": "{s}_elbow_bent",
+                 "hands_spread_wide": "hands_shoulder_width", "feet_wide_apart": "feet_shoulder_width",
+                 "torso_lean_forward": "torso_vertical"},
+}
+ACTION = "action:"   # vocabulary names of the action library's phrasings
+
 SIDE_WORDS = {"left": "left", "right": "right", "both": "both", "each": "both", "two": "both"}
 ONE_WORDS = {"one", "single"}
 NEGATIONS = {"not", "no", "without", "never", "isn't", "aren't", "doesn't", "don't", "nor"}
@@ -177,24 +194,51 @@ class SelectedPosecode:
 
 
 @dataclass
+class ActionMatch:
+    """An action of the library a clause names, with its acting side and what it asks for."""
+
+    action: str
+    clause: str
+    matched: str
+    similarity: float
+    side: str
+    posecodes: tuple[str, ...] = ()
+    touches: tuple[tuple[str, str], ...] = ()
+    posture: str | None = None
+    holds: str | None = None
+
+
+@dataclass
 class TextScore:
     posecodes: list[SelectedPosecode] = field(default_factory=list)
     unmatched: list[str] = field(default_factory=list)  # phrases no concept matched (reported, not dropped)
+    actions: list[ActionMatch] = field(default_factory=list)
 
     # ---- construction -----------------------------------------------------------------------
     @classmethod
-    def from_phrases(cls, phrases: list[str] | str, min_similarity: float = 0.5, margin: float = 0.03) -> "TextScore":
+    def from_phrases(cls, phrases: list[str] | str, min_similarity: float = 0.5, margin: float = 0.03,
+                     extra: list[tuple[str, str]] = (), allowed: set[str] | None = None) -> "TextScore":
+        """Select posecodes for the phrases (concepts and actions, by meaning); `extra`: (posecode id,
+        clause) pairs asked for by rules (a modifier such as "held wide"); `allowed`: the library
+        actions that may be chosen (None: all; the parser passes the ones it accepted)."""
         if isinstance(phrases, str):
             phrases = [phrases]
-        selected, unmatched = [], []
+        selected, unmatched, actions = [], [], []
         for phrase in phrases:
             for clause in _clauses(phrase):
-                got = _match_clause(clause, min_similarity, margin)
+                got = _match_clause(clause, min_similarity, margin, actions, allowed)
                 if got:
                     selected += got
-                else:
+                elif not (actions and actions[-1].clause == clause):
                     unmatched.append(clause)
-        return cls(_resolve(selected), unmatched)
+        for pid, clause in extra:
+            selected.append(SelectedPosecode(pid, clause, "(rule)", 1.0, False, (pid,), "all", "rule"))
+        return cls(_resolve(selected), unmatched, actions)
+
+    @property
+    def touches(self) -> list[tuple[str, str, str]]:
+        """(body part, surface, clause) of every matched action's touches."""
+        return [(a, b, m.clause) for m in self.actions for a, b in m.touches]
 
     # ---- scoring ------------------------------------------------------------------------------
     @staticmethod
@@ -291,10 +335,16 @@ def _neutral(clause: str) -> tuple[str, str | None, bool]:
 def _vocab():
     from interact.text.language.encoder import encode
 
+    from interact.text.pose.actions import load
+
     names, texts = [], []
     for name, (_, _, phr) in CONCEPTS.items():
         for t in phr:
             names.append(name)
+            texts.append(" ".join(_words(t)))
+    for name, action in load().items():
+        for t in action.phrases:
+            names.append(ACTION + name)
             texts.append(" ".join(_words(t)))
     emb = np.asarray(encode(texts), dtype=np.float32)
     return names, texts, emb
@@ -338,30 +388,87 @@ def _expand(concept: str, side: str | None) -> tuple[tuple[str, ...], str, str]:
     return ids, "any", "|".join(ids)
 
 
-def _match_clause(clause: str, min_similarity: float, margin: float) -> list[SelectedPosecode]:
+def _is_sided(name: str) -> bool:
+    return not name.startswith(ACTION) and "{s}" in CONCEPTS[name][0]
+
+
+def _match_clause(clause: str, min_similarity: float, margin: float,
+                  actions: list[ActionMatch] | None = None, allowed: set[str] | None = None) -> list[SelectedPosecode]:
     text, side, negated = _neutral(clause)
     sims = _sims(text)
+    if allowed is not None:
+        sims = {k: v for k, v in sims.items() if not k.startswith(ACTION) or k[len(ACTION):] in allowed}
     ranked = sorted(sims, key=lambda k: -sims[k][0])
     if side in ("left", "right"):
         # a side word asks for a one-sided concept: prefer one close behind an unsided winner
-        sided = [k for k in ranked if "{s}" in CONCEPTS[k][0]]
-        if sided and "{s}" not in CONCEPTS[ranked[0]][0] and sims[sided[0]][0] >= sims[ranked[0]][0] - SIDED_MARGIN:
+        sided = [k for k in ranked if _is_sided(k)]
+        if sided and not _is_sided(ranked[0]) and not ranked[0].startswith(ACTION) \
+                and sims[sided[0]][0] >= sims[ranked[0]][0] - SIDED_MARGIN:
             ranked.remove(sided[0])
             ranked.insert(0, sided[0])
     best = ranked[0]
     if sims[best][0] < min_similarity:
         return []
+    if best.startswith(ACTION):   # an action: its posecodes and touches, nothing else from this clause
+        if negated:
+            return []
+        got = _action(best[len(ACTION):], clause, sims[best], side)
+        if actions is not None and not any((a.action, a.side) == (got.action, got.side) for a in actions):
+            actions.append(got)
+        return [SelectedPosecode(i, clause, got.matched, got.similarity, False, (i,), "all", best) for i in got.posecodes]
+    ranked = [k for k in ranked if not k.startswith(ACTION)]
     out = []
     for name in ranked:
         sim, phr = sims[name]
         if name != best and (sim < sims[best][0] - margin or sim < min_similarity):
             break
         ids, mode, disp = _expand(name, side)
+        if any(_modified(i, clause) != i for i in ids):
+            ids = tuple(_modified(i, clause) for i in ids)
+            disp = ("|" if mode == "any" else "+").join(ids)
         sel = SelectedPosecode(disp, clause, phr, sim, negated, ids, mode, name)
         if out and any(_conflict(sel, o) for o in out):
             continue
         out.append(sel)
     return out
+
+
+def best_action(clause: str) -> ActionMatch | None:
+    """The library action nearest a clause (whatever its similarity), read with the clause's side."""
+    text, side, negated = _neutral(clause)
+    sims = {k: v for k, v in _sims(text).items() if k.startswith(ACTION)}
+    if not sims or negated:
+        return None
+    name = max(sims, key=lambda k: sims[k][0])
+    return _action(name[len(ACTION):], clause, sims[name], side)
+
+
+def nearest_actions(clause: str, k: int = 3) -> list[tuple[str, float]]:
+    """The `k` library actions nearest a clause by meaning: [(name, similarity)], best first."""
+    sims = {n[len(ACTION):]: v[0] for n, v in _sims(_neutral(clause)[0]).items() if n.startswith(ACTION)}
+    return sorted(sims.items(), key=lambda kv: -kv[1])[:k]
+
+
+def _action(name: str, clause: str, sim: tuple[float, str], side: str | None) -> ActionMatch:
+    from interact.text.pose.actions import load
+
+    a = load()[name]
+    acting = side if side in ("left", "right") else a.side
+    ids, touches = a.resolve(acting)
+    ids = tuple(_modified(i, clause) for i in ids)
+    return ActionMatch(name, clause, sim[1], sim[0], acting, ids, touches, a.posture, a.holds)
+
+
+def _modified(pid: str, clause: str) -> str:
+    """The posecode a modifier word of the clause turns `pid` into ("fully bent", "held wide")."""
+    words = set(_words(clause))
+    for word, table in MODIFIERS.items():
+        if word in words:
+            for s in pc.SIDES:
+                for a, b in table.items():
+                    if pid == a.format(s=s):
+                        return b.format(s=s)
+    return pid
 
 
 def _conflict(a: SelectedPosecode, b: SelectedPosecode) -> bool:
