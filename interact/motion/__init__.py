@@ -1,0 +1,25 @@
+"""Text to motion in a scene: steps -> key states -> walks, transitions, cycles -> one optimised
+trajectory -> files (AMASS-layout npz, BVH, animated glTF) and a report.
+
+    from interact.motion import animate
+    motion = animate("walks to the bench and sits down", "bench")
+    motion.save("out/bench_motion")
+"""
+
+from importlib import import_module
+
+_EXPORTS = {
+    "animate": "interact.motion.animate", "Motion": "interact.motion.animate",
+    "split_steps": "interact.motion.steps", "verb_table": "interact.motion.steps",
+    "read_npz": "interact.motion.amass", "write_bvh": "interact.motion.export_bvh",
+    "read_bvh": "interact.motion.export_bvh", "write_glb": "interact.motion.export_gltf",
+}
+__all__ = sorted(_EXPORTS)
+
+
+def __getattr__(name):
+    if name not in _EXPORTS:
+        raise AttributeError(f"module 'interact.motion' has no attribute {name!r}")
+    value = getattr(import_module(_EXPORTS[name]), name)
+    globals()[name] = value
+    return value

@@ -1,0 +1,201 @@
+"""A motion sentence -> steps: "rises from a laying position and walks in a clockwise circle,
+and then lays back down" -> [rise (from lying), walk (clockwise circle), lie down].
+
+The sentence is cut at "then", "and", commas and semicolons; a piece that names no verb of the
+table joins the step before it ("waves the left hand and the right hand" stays one wave). Each
+step keeps its count ("four jumping jacks", "three times", "repeatedly"), side ("left hand"),
+the object it names (matched on the scene's object names and types, else through the public
+text parser), and a path shape ("clockwise circle", "straight line", "2 metres").
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from functools import lru_cache
+from pathlib import Path
+
+import yaml
+
+from interact.errors import InteractError
+
+TABLE = Path(__file__).with_name("verbs.yaml")
+NUMBERS = {"one": 1, "once": 1, "a": 1, "an": 1, "two": 2, "twice": 2, "three": 3, "thrice": 3, "four": 4,
+           "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9, "ten": 10}
+REPEATED = ("repeatedly", "several times", "a few times", "again and again", "over and over", "back and forth")
+# words for object types that their type name does not cover
+ALIASES = {"bike": ("bicycle", "cycle"), "stairs": ("staircase", "steps", "stairway", "stair"),
+           "floor": ("ground", "floor"), "sofa": ("couch", "settee"), "bed": ("mattress",),
+           "piano_bench": ("stool",)}
+SEPARATORS = re.compile(r"\s*[;.]\s+|\s*,\s*(?:and\s+)?(?:then\s+)?|\s+and\s+then\s+|\s+then\s+|\s+and\s+|\s+before\s+")
+SUBJECT = re.compile(r"^(?:the|a|an)\s+(?:person|man|woman|human|figure|guy|girl|boy|someone)\s+|^(?:he|she|they|someone|somebody)\s+")
+
+
+@lru_cache(maxsize=1)
+def verb_table() -> dict:
+    """The motion verb table (interact/motion/verbs.yaml), validated."""
+    table = yaml.safe_load(TABLE.read_text())
+    for name, entry in table.items():
+        if entry.get("kind") not in ("locomotion", "state", "cycle", "turn"):
+            raise InteractError(f"{TABLE}: verb {name!r} has kind {entry.get('kind')!r}; "
+                                "use locomotion, state, cycle or turn")
+        if entry["kind"] == "cycle" and not entry.get("keys"):
+            raise InteractError(f"{TABLE}: cycle verb {name!r} needs `keys`")
+    return table
+
+
+@dataclass
+class Step:
+    """One step of a motion."""
+
+    text: str
+    verb: str                  # key of the verb table
+    entry: dict = field(repr=False)
+    count: int = 1
+    side: str | None = None    # "left" / "right" for one-sided verbs
+    object: str | None = None  # scene object name the step names (or inherits)
+    start: str | None = None   # verb whose state the motion starts in ("from a laying position")
+    shape: str | None = None   # "circle", "line", "in_place"
+    clockwise: bool = True
+    distance: float | None = None   # metres (line) or radius (circle)
+
+    def to_dict(self) -> dict:
+        return {k: getattr(self, k) for k in ("text", "verb", "count", "side", "object", "start", "shape",
+                                              "clockwise", "distance")}
+
+
+def _phrases() -> list[tuple[str, str]]:
+    """(phrase, verb) pairs, longest phrase first."""
+    pairs = [(p.lower(), v) for v, e in verb_table().items() for p in e.get("phrases", [])]
+    return sorted(pairs, key=lambda pv: -len(pv[0]))
+
+
+def find_verbs(text: str) -> list[tuple[int, int, str]]:
+    """Non-overlapping verb mentions (start, end, verb) in `text`, in order."""
+    found, taken = [], []
+    for phrase, verb in _phrases():
+        for m in re.finditer(rf"\b{re.escape(phrase)}\b", text):
+            if any(m.start() < e and s < m.end() for s, e in taken):
+                continue
+            taken.append((m.start(), m.end()))
+            found.append((m.start(), m.end(), verb))
+    return sorted(found)
+
+
+def split_steps(text: str, scene=None) -> list[Step]:
+    """Cut a motion sentence into `Step`s (see the module docstring)."""
+    if not isinstance(text, str) or not text.strip():
+        raise InteractError("the motion text is empty; say what the body does, e.g. --text 'walks to the bench "
+                            "and sits down'")
+    clean = re.sub(r"\s+", " ", text.lower().strip()).rstrip(".!")
+    pieces = [p for p in SEPARATORS.split(clean) if p and p.strip()]
+    groups: list[str] = []
+    for piece in pieces:
+        piece = SUBJECT.sub("", piece.strip())
+        if find_verbs(piece) or not groups:
+            groups.append(piece)
+        else:
+            groups[-1] += " and " + piece
+    steps = []
+    for g in groups:
+        verbs = find_verbs(g)
+        if not verbs:
+            continue
+        start, end, verb = verbs[0]
+        s = Step(text=g, verb=verb, entry=verb_table()[verb])
+        rest = g[:start] + " " + g[end:]
+        s.count = _count(g, s.entry)
+        s.side = _side(rest, s.entry)
+        s.object = _object(rest, scene)
+        s.start = _start(rest, verbs[1:])
+        s.shape, s.clockwise, s.distance = _shape(rest)
+        if s.shape == "in_place" and s.entry["kind"] == "locomotion":
+            alt = "in_place_jog" if verb in ("jog", "run") else None
+            if alt:
+                s.verb, s.entry = alt, verb_table()[alt]
+        steps.append(s)
+    if not steps:
+        known = ", ".join(sorted(verb_table()))
+        raise InteractError(f"no motion verb in {text!r}; say what the body does with one of: {known}")
+    for prev, s in zip(steps, steps[1:]):   # "walks to the bench and sits down": sits on the bench
+        if s.object is None and prev.object is not None and prev.object != "floor":
+            s.object = prev.object
+    return steps
+
+
+def _count(text: str, entry: dict) -> int:
+    m = re.search(r"\b(\d+|" + "|".join(NUMBERS) + r")\s+(?:times?\b|[a-z]+)", text)
+    if m and entry["kind"] == "cycle":
+        word = m.group(1)
+        n = int(word) if word.isdigit() else NUMBERS[word]
+        if word in ("a", "an") and not re.search(r"\b(?:a|an)\s+(?:times?|jumping|lunge|jump|wave|clap)", text):
+            n = None
+        if n:
+            return max(1, min(n, 50))
+    if re.search(r"\btwice\b", text):
+        return 2
+    if any(r in text for r in REPEATED):
+        return max(int(entry.get("count", 1)), 4)
+    return int(entry.get("count", 1))
+
+
+def _side(text: str, entry: dict) -> str | None:
+    if not entry.get("side"):
+        return None
+    m = re.search(r"\b(left|right)\b", text)
+    return m.group(1) if m else entry["side"]
+
+
+def _object(text: str, scene) -> str | None:
+    """The scene object a step names: by object name or type (or an alias), else by the text parser."""
+    if scene is None:
+        return None
+    words = set(re.findall(r"[a-z_]+", text))
+    words |= {w[:-1] for w in words if w.endswith("s")}
+    best = None
+    for o in scene.objects:
+        names = {o.name.lower(), o.type.lower(), *o.name.lower().split("_"), *ALIASES.get(o.type, ())}
+        if o.type == "piano_bench":
+            names.discard("piano")
+        if names & words:
+            pos = min(text.find(n) for n in names & words)
+            if best is None or pos < best[0]:
+                best = (pos, o.name)
+    if best is not None:
+        return best[1]
+    noun = re.search(r"\b(?:to|onto|on|from|off|at|up|into|the)\s+(?:the\s+)?([a-z]+)", text)
+    if noun:
+        from interact.text import parse
+
+        intent = parse(text, scene)
+        objs = [scene.owner(r.object_part).name for r in intent.relations if r.source == "explicit"]
+        objs = [o for o in objs if scene.object(o).type != "floor"]
+        if objs:
+            return objs[0]
+    return None
+
+
+def _start(text: str, later: list) -> str | None:
+    """'from a laying position' / 'from sitting' -> the verb whose state the motion starts in."""
+    m = re.search(r"\bfrom\b(.*)", text)
+    if not m:
+        return None
+    verbs = find_verbs(m.group(1))
+    return verbs[0][2] if verbs else None
+
+
+def _shape(text: str) -> tuple[str | None, bool, float | None]:
+    clockwise = not re.search(r"\b(?:counter|anti)[- ]?clockwise\b", text)
+    dist = None
+    m = re.search(r"(\d+(?:\.\d+)?)\s*(?:m\b|metres?|meters?)", text)
+    if m:
+        dist = float(m.group(1))
+    if re.search(r"\bcircles?\b|\bround\b|\bloop\b", text):
+        if m and re.search(r"radius", text):
+            return "circle", clockwise, dist
+        return "circle", clockwise, None if dist is None else dist / 2
+    if re.search(r"\bin place\b|\bon the spot\b", text):
+        return "in_place", True, None
+    if re.search(r"\bstraight\b|\bline\b|\bforward\b|\bahead\b", text) or dist is not None:
+        return "line", True, dist
+    return None, True, None

@@ -1,0 +1,452 @@
+"""From steps to an initial motion: key states, walks, transitions and cycles laid end to end,
+with what the trajectory optimiser must hold (feet targets, planted flags, pinned frames).
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.spatial.transform import Rotation, Slerp
+
+from interact.motion import gait, path
+from interact.motion.keystates import (POSE_KEYS, J, Kinematics, Optimised, State, anchor, check_pose, feet_xy,
+                                       heading, table_pose)
+
+FEET = (("left", "left_ankle", "left_foot"), ("right", "right_ankle", "right_foot"))
+ON_GROUND = 0.03      # a foot this close to its support bears weight in a key state
+
+
+@dataclass
+class Segment:
+    step: int
+    verb: str
+    kind: str
+    start: int
+    end: int                     # exclusive
+    label: str
+    keys: list = field(default_factory=list)      # (frame, checks rows | None, state | None)
+    path: np.ndarray | None = None
+    info: dict = field(default_factory=dict)
+
+
+class Timeline:
+    """Frames appended segment by segment. Feet targets are NaN where the optimiser should hold
+    a planted foot where it first lands (filled from the initial motion)."""
+
+    def __init__(self, k: Kinematics, fm: path.FloorMap, fps: int):
+        self.k, self.fm, self.fps = k, fm, fps
+        self.parts: list[dict] = []
+        self.segments: list[Segment] = []
+        self.pairs: list[tuple[int, str, str, float]] = []
+
+    @property
+    def n(self) -> int:
+        return sum(len(p["transl"]) for p in self.parts)
+
+    def last(self) -> dict:
+        p = self.parts[-1]
+        return {key: p[key][-1].copy() for key in POSE_KEYS if key in p}
+
+    def add(self, frames: dict, planted: np.ndarray, ankle=None, toe=None, pin=None) -> tuple[int, int]:
+        n = len(frames["transl"])
+        part = {key: np.asarray(frames[key], np.float32) for key in POSE_KEYS if key in frames}
+        part["planted"] = planted.astype(bool)
+        part["ankle"] = np.full((n, 2, 3), np.nan) if ankle is None else ankle
+        part["toe"] = np.full((n, 2, 3), np.nan) if toe is None else toe
+        part["pin"] = np.zeros(n) if pin is None else pin
+        start = self.n
+        self.parts.append(part)
+        return start, start + n
+
+    def arrays(self) -> dict:
+        out = {key: np.concatenate([p[key] for p in self.parts]) for key in self.parts[0]}
+        return out
+
+    # -- segment builders ------------------------------------------------------------------
+
+    def hold(self, state: State, seconds: float, pin: float = 1.0) -> tuple[int, int]:
+        n = max(1, int(round(seconds * self.fps)))
+        frames = {key: np.repeat(state.params[key][None], n, 0) for key in POSE_KEYS if key in state.params}
+        planted = np.repeat(self.grounded(state.params)[None], n, 0)
+        return self.add(frames, planted, pin=np.full(n, pin))
+
+    def last_feet(self) -> tuple[np.ndarray, np.ndarray]:
+        """(2,) planted flags and (2, 2) ankle xy at the last frame: the planned footsteps where a
+        walk ends (its legs reach them only once optimised), else the body's own feet."""
+        part = self.parts[-1]
+        ankle = part["ankle"][-1]
+        j = self.k.joints(self.last())
+        xy = np.stack([j[J["left_ankle"], :2], j[J["right_ankle"], :2]])
+        planted = part["planted"][-1].copy()
+        given = ~np.isnan(ankle[:, 0])
+        xy[given] = ankle[given, :2]
+        return planted, xy
+
+    def grounded(self, params: dict) -> np.ndarray:
+        """(2,) which feet rest on a support (within ON_GROUND of the floor map's height)."""
+        j, v = self.k.forward(params, vertices=True)
+        out = np.zeros(2, bool)
+        for i, (side, ankle, _) in enumerate(FEET):
+            sole = v[self.k.body.parts[f"{side}_sole"]]
+            support = self.fm.height_at(sole[:, :2]).max()
+            out[i] = abs(sole[:, 2].min() - support) < ON_GROUND
+        return out
+
+    def transition(self, a: dict, b: dict, seconds: float, planted: np.ndarray, lift: float = 0.0,
+                   pin_end: float = 0.0) -> tuple[int, int]:
+        """Frames from a to b (b included, a not): joint rotations slerped, the pelvis eased along
+        a line (raised by `lift` in the middle)."""
+        n = max(2, int(round(seconds * self.fps)))
+        u = np.arange(1, n + 1) / n
+        w = u * u * (3 - 2 * u)
+        frames = {}
+        for key in POSE_KEYS:
+            if key not in a:
+                continue
+            if key == "transl":
+                pa, pb = self.k.rest[0] + a[key], self.k.rest[0] + b[key]
+                pel = pa + w[:, None] * (pb - pa)
+                pel[:, 2] += lift * np.sin(math.pi * u)
+                frames[key] = pel - self.k.rest[0]
+            else:
+                ra = a[key].reshape(-1, 3)
+                rb = b[key].reshape(-1, 3)
+                frames[key] = slerp_rotvecs(ra, rb, w).reshape(n, -1)
+        if planted.any():    # keep the planted feet where they stand: move the root to them
+            _, feet = self.last_feet()
+            ids = [J[FEET[f][1]] for f in range(2) if planted[f]]
+            j = self.k.joints_batch(frames)
+            ja = self.k.joints(a)
+            want = ja[ids].mean(0)
+            want[:2] = feet[planted].mean(0)
+            shift = want[None] - j[:, ids].mean(1)
+            wb = np.clip((u - 0.85) / 0.15, 0, 1)[:, None]      # and land exactly on b at the end
+            frames["transl"] = frames["transl"] + (1 - wb) * shift
+        pin = np.zeros(n)
+        pin[-1] = pin_end
+        return self.add(frames, np.repeat(planted[None], n, 0), pin=pin)
+
+
+def slerp_rotvecs(ra: np.ndarray, rb: np.ndarray, w: np.ndarray) -> np.ndarray:
+    """(K,3) and (K,3) axis-angles, weights (n,) -> (n, K, 3)."""
+    out = np.zeros((len(w), len(ra), 3))
+    for j in range(len(ra)):
+        s = Slerp([0, 1], Rotation.from_rotvec(np.stack([ra[j], rb[j]])))
+        out[:, j] = s(np.clip(w, 0, 1)).as_rotvec()
+    return out
+
+
+class Planner:
+    """Turns steps into a Timeline."""
+
+    def __init__(self, scene, body, fps: int, config=None, seed: int = 0):
+        self.scene, self.body, self.fps = scene, body, fps
+        self.k = Kinematics(body)
+        self.fm = path.floor_map(scene)
+        self.opt = Optimised(scene, body, config, seed)
+        self.tl = Timeline(self.k, self.fm, fps)
+        self.state: State | None = None
+
+    # -- key states ------------------------------------------------------------------------
+
+    def prompt(self, step, verb: str | None = None) -> tuple[str, str | None]:
+        entry = step.entry if verb is None else _table()[verb]
+        text = entry.get("prompt", "standing")
+        obj = step.object
+        if "{object}" in text:
+            if obj is None or not self._affords(obj, entry):
+                obj = self._default_object(entry) or obj
+            name = "floor" if obj is None else obj.replace("_", " ")
+            if obj is not None and self.scene.object(obj).type == "floor":
+                name = "floor"
+            text = text.replace("{object}", name)
+        return text, obj
+
+    def _affords(self, obj: str, entry: dict) -> bool:
+        wanted = set(entry.get("default_object", []))
+        return not wanted or any(a.action in wanted or a.posture in wanted for a in self.scene.object(obj).affordances)
+
+    def _default_object(self, entry: dict) -> str | None:
+        wanted = entry.get("default_object", [])
+        for o in self.scene.objects:
+            if o.type != "floor" and any(a.action in wanted for a in o.affordances):
+                return o.name
+        return None
+
+    def key_state(self, step, verb: str | None = None) -> State:
+        text, obj = self.prompt(step, verb)
+        return self.opt.state(text, obj)
+
+    def start_state(self, first) -> State:
+        """Where the motion begins: the state the first step starts from, else standing."""
+        verb = first.start
+        if verb is None and first.verb == "stand_up" and first.object is not None:
+            for cand in ("ride", "sit_down", "lie_down"):
+                if self._affords(first.object, _table()[cand]) and _table()[cand].get("default_object"):
+                    entry = _table()[cand]
+                    if any(a.action in entry["default_object"] for a in self.scene.object(first.object).affordances):
+                        verb = cand
+                        break
+        if verb is not None and _table()[verb]["kind"] == "state":
+            return self.key_state(first, verb)
+        return self.opt.state("standing", None)
+
+    # -- building ----------------------------------------------------------------------------
+
+    def build(self, steps) -> Timeline:
+        self.state = self.start_state(steps[0])
+        start, end = self.tl.hold(self.state, 0.5, pin=4.0)
+        self.tl.segments.append(Segment(-1, "start", "hold", start, end, self.state.label,
+                                        keys=[(end - 1, None, self.state)]))
+        for i, step in enumerate(steps):
+            kind = step.entry["kind"]
+            nxt = steps[i + 1] if i + 1 < len(steps) else None
+            if kind == "locomotion":
+                self.locomotion(i, step, nxt)
+            elif kind == "state":
+                self.to_state(i, step)
+            elif kind == "cycle":
+                self.cycle(i, step)
+            elif kind == "turn":
+                self.turn(i, step)
+        start, end = self.tl.hold(self.state, 0.4, pin=2.0)
+        self.tl.segments.append(Segment(len(steps), "end", "hold", start, end, self.state.label))
+        return self.tl
+
+    def standing_here(self) -> State:
+        """The optimiser's standing state moved to where the body's feet are now."""
+        cur = self.tl.last()
+        xy, h = self.stand_spot(cur)
+        s = self.opt.state("standing", None)
+        return anchor(self.k, s, xy, h)
+
+    def stand_spot(self, params: dict) -> tuple[np.ndarray, float]:
+        j = self.k.joints(params)
+        h = heading(j)
+        xy = feet_xy(self.k, params)
+        if abs(j[J["neck"], 2] - j[J["pelvis"], 2]) < 0.3:        # lying: stand up at the feet
+            xy = xy - 0.3 * np.array([math.cos(h), math.sin(h)])
+        if not self.fm.is_free(xy)[0]:
+            xy = self.fm.nearest_free(xy)
+        return xy, h
+
+    def locomotion(self, i: int, step, nxt) -> None:
+        cur = self.tl.last()
+        if not self._upright(cur):
+            self.to_state(i, step, target=self.standing_here(), label="stand up to walk")
+            cur = self.tl.last()
+        j = self.k.joints(cur)
+        h0 = heading(j)
+        xy0 = feet_xy(self.k, cur)
+        final_feet, final_h = None, None
+        shape = step.shape
+        if shape == "circle":
+            route = path.circle(self.fm, xy0, h0, step.clockwise, step.distance)
+        elif shape == "line" or (step.object is None and shape is None):
+            route = path.line(self.fm, xy0, h0, step.distance)
+        else:
+            goal = None
+            if nxt is not None and nxt.entry["kind"] == "state" and nxt.object == step.object:
+                target = self.key_state(nxt)
+                tj = self.k.joints(target.params)
+                tf = np.stack([tj[J["left_ankle"], :2], tj[J["right_ankle"], :2]])
+                if self.tl.grounded(target.params).all():
+                    final_feet, final_h = tf, heading(tj)
+                    goal = tf.mean(0)
+                else:
+                    goal = self.fm.nearest_free(tf.mean(0))
+            elif step.entry.get("climb"):
+                goal = self._top_of(step.object)
+            if goal is None:
+                goal = self._front_of(step.object)
+            route = path.plan(self.fm, xy0, goal)
+        hands = {key: cur[key] for key in ("left_hand_pose", "right_hand_pose") if key in cur}
+        w = gait.walk(self.k, self.fm, route, step.entry, self.fps, h0, final_feet, final_h, hands)
+        # begin from the current body exactly: blend the first frames from it
+        start, end = self.tl.add(w.frames, w.planted, w.ankle, w.toe)
+        seg = Segment(i, step.verb, "locomotion", start, end, step.text, path=route,
+                      info={"cadence_steps_per_min": round(w.cadence, 1), "speed_m_s": round(w.speed, 3),
+                            "step_length_m": round(w.step_length, 3), "path_length_m": round(_length(route), 3),
+                            "shape": shape, "clockwise": step.clockwise if shape == "circle" else None,
+                            "goal_object": step.object})
+        self.tl.segments.append(seg)
+        self._blend_in(start, cur)
+        last = self.tl.last()
+        self.state = State(last, "standing", label=f"after {step.text}")
+
+    def _blend_in(self, start: int, cur: dict, n: int = 8) -> None:
+        """Ease the first frames of a generated segment from the body as it was."""
+        part = self.tl.parts[-1]
+        n = min(n, len(part["transl"]))
+        w = (np.arange(1, n + 1) / (n + 1))
+        w = w * w * (3 - 2 * w)
+        for key in ("global_orient", "body_pose", "left_hand_pose", "right_hand_pose"):
+            if key in part:
+                a = cur[key].reshape(-1, 3)
+                for t in range(n):
+                    part[key][t] = slerp_rotvecs(a, part[key][t].reshape(-1, 3), np.array([w[t]]))[0].reshape(-1)
+        part["transl"][:n] = cur["transl"] + w[:, None] * (part["transl"][:n] - cur["transl"])
+
+    def _upright(self, params: dict) -> bool:
+        j = self.k.joints(params)
+        up = j[J["neck"]] - j[J["pelvis"]]
+        support = self.fm.height_at(j[None, J["pelvis"], :2])[0]
+        return up[2] > 0.8 * np.linalg.norm(up) and j[J["pelvis"], 2] - support > 0.75 * self.k.leg_length
+
+    def _front_of(self, obj: str | None) -> np.ndarray:
+        o = self.scene.object(obj)
+        mesh = o.mesh()
+        f = np.asarray(o.front, float)[:2]
+        f = f / max(np.linalg.norm(f), 1e-6)
+        half = 0.5 * (mesh.bounds[1, :2] - mesh.bounds[0, :2])
+        return self.fm.nearest_free(mesh.centroid[:2] + f * (abs(f @ half) + 0.45))
+
+    def _top_of(self, obj: str | None) -> np.ndarray | None:
+        """The highest free floor cell on an object (the top of the stairs)."""
+        if obj is None:
+            return None
+        b = self.scene.object(obj).mesh().bounds
+        ij = np.argwhere(self.fm.free)
+        pts = self.fm.point(ij)
+        inside = np.all((pts >= b[0, :2]) & (pts <= b[1, :2]), axis=1)
+        if not inside.any():
+            return None
+        h = self.fm.height[ij[inside, 0], ij[inside, 1]]
+        top = pts[inside][h >= h.max() - 1e-3]
+        return top[np.argmin(np.linalg.norm(top - top.mean(0), axis=1))]
+
+    def to_state(self, i: int, step, target: State | None = None, label: str | None = None) -> None:
+        cur = self.tl.last()
+        if target is None:
+            target = self.key_state(step)
+            if step.verb == "stand_up" or target.object is None:   # a floor state: where the body is
+                xy, h = self.stand_spot(cur)
+                target = anchor(self.k, target, xy, h)
+            else:
+                tj = self.k.joints(target.params)
+                approach = self.fm.nearest_free(feet_xy(self.k, target.params))
+                if np.linalg.norm(approach - feet_xy(self.k, cur)) > 0.5 and self._upright(cur):
+                    route = path.plan(self.fm, feet_xy(self.k, cur), approach)
+                    hands = {key: cur[key] for key in ("left_hand_pose", "right_hand_pose") if key in cur}
+                    final = None
+                    tf = np.stack([tj[J["left_ankle"], :2], tj[J["right_ankle"], :2]])
+                    if self.tl.grounded(target.params).all():
+                        final = tf
+                    w = gait.walk(self.k, self.fm, route, _table()["walk"], self.fps, heading(self.k.joints(cur)),
+                                  final, heading(tj) if final is not None else None, hands)
+                    start, end = self.tl.add(w.frames, w.planted, w.ankle, w.toe)
+                    self._blend_in(start, cur)
+                    self.tl.segments.append(Segment(i, "walk", "locomotion", start, end, f"walk to {step.object}",
+                                                    path=route, info={"implied": True}))
+                    cur = self.tl.last()
+        planted, xy = self.tl.last_feet()
+        planted &= self.tl.grounded(target.params)
+        jb = self.k.joints(target.params)
+        for f, (_, ankle, _) in enumerate(FEET):
+            if np.linalg.norm(xy[f] - jb[J[ankle], :2]) > 0.12:
+                planted[f] = False
+        seconds = float(step.entry.get("seconds", 1.5))
+        start, end = self.tl.transition(cur, target.params, seconds, planted, pin_end=6.0)
+        h0, h1 = self.tl.hold(target, 0.3, pin=6.0)
+        self.tl.segments.append(Segment(i, step.verb, "state", start, h1, label or step.text,
+                                        keys=[(end - 1, None, target)], info={"prompt": target.label}))
+        self.state = target
+
+    def cycle(self, i: int, step) -> None:
+        cur = self.tl.last()
+        base = State(cur, "standing")
+        keys = step.entry["keys"]
+        per = float(step.entry.get("seconds", 1.0)) / len(keys)
+        key_params = [self._key_params(base, key, step.side) for key in keys]
+        seg_start = self.tl.n
+        marks = []
+        prev, prev_planted = cur, self.tl.grounded(cur)
+        names = {"left": 0, "right": 1}
+        for rep in range(step.count):
+            for key, params in zip(keys, key_params):
+                want = np.zeros(2, bool)
+                for s in key.get("planted", []):
+                    want[names[s if step.side != "right" else ("right" if s == "left" else "left")]] = True
+                lift = float(key.get("lift", 0.0))
+                planted = want & prev_planted & (lift == 0.0)
+                _, end = self.tl.transition(prev, params, per, planted, lift=lift, pin_end=1.0)
+                if key.get("hold"):
+                    self.tl.hold(State(params), float(key["hold"]), pin=1.0)
+                frame = end - 1
+                rows = check_pose(self.k.joints(params), key.get("checks", []), step.side)
+                marks.append((frame, rows or None, None))
+                if key.get("together"):
+                    a, b = key["together"]
+                    self.tl.pairs.append((frame, a, b, 0.1))
+                prev, prev_planted = params, want
+        self.tl.transition(prev, cur, per, prev_planted & self.tl.grounded(cur), pin_end=2.0)
+        self.tl.segments.append(Segment(i, step.verb, "cycle", seg_start, self.tl.n, step.text, keys=marks,
+                                        info={"count": step.count, "side": step.side}))
+        self.state = State(cur, "standing", label=f"after {step.text}")
+
+    def _key_params(self, base: State, key: dict, side: str | None) -> dict:
+        """A cycle key: the base pose with the key's joints set, placed on the planted feet."""
+        p = {k: v.copy() for k, v in base.params.items()}
+        pose = p["body_pose"][:63].reshape(21, 3)
+        table = table_pose(key["pose"], side).reshape(21, 3)
+        for name in _joints_named(key["pose"], side):
+            pose[J[name] - 1] = table[J[name] - 1]
+        p["body_pose"][:63] = pose.reshape(-1)
+        planted = [s if side != "right" else ("right" if s == "left" else "left") for s in key.get("planted", [])]
+        jb, jk = self.k.joints(base.params), self.k.joints(p)
+        ankles = [J[f"{s}_ankle"] for s in planted] or [J["left_ankle"], J["right_ankle"]]
+        shift = jb[ankles, :2].mean(0) - jk[ankles, :2].mean(0)
+        if len(planted) != 1:
+            shift = jb[0, :2] - jk[0, :2]
+        p["transl"][:2] += shift
+        _, v = self.k.forward(p, vertices=True)
+        soles = np.concatenate([self.k.body.parts[f"{s}_sole"] for s in (planted or ["left", "right"])])
+        support = self.fm.height_at(v[soles, :2]).max()
+        p["transl"][2] += support - min(v[soles, 2].min(), v[:, 2].min())
+        return p
+
+    def turn(self, i: int, step) -> None:
+        cur = self.tl.last()
+        h0 = heading(self.k.joints(cur))
+        turn = math.pi
+        if re.search(r"\bleft\b", step.text):
+            turn = math.pi / 2
+        elif re.search(r"\bright\b", step.text):
+            turn = -math.pi / 2
+        xy0 = feet_xy(self.k, cur)
+        f = np.array([math.cos(h0 + turn), math.sin(h0 + turn)])
+        route = np.stack([xy0, xy0 + 0.15 * f])
+        entry = dict(_table()["walk"], step=0.1)
+        hands = {key: cur[key] for key in ("left_hand_pose", "right_hand_pose") if key in cur}
+        w = gait.walk(self.k, self.fm, route, entry, self.fps, h0, None, None, hands)
+        start, end = self.tl.add(w.frames, w.planted, w.ankle, w.toe)
+        self._blend_in(start, cur)
+        self.tl.segments.append(Segment(i, step.verb, "turn", start, end, step.text, path=route,
+                                        info={"degrees": round(math.degrees(turn))}))
+        self.state = State(self.tl.last(), "standing")
+
+
+
+def _joints_named(pose: dict, side: str | None) -> list[str]:
+    out = []
+    for key in pose:
+        names = [f"left_{key[5:]}", f"right_{key[5:]}"] if key.startswith("both_") else [key]
+        for n in names:
+            if side == "right":
+                n = "right_" + n[5:] if n.startswith("left_") else ("left_" + n[6:] if n.startswith("right_") else n)
+            out.append(n)
+    return out
+
+
+def _table() -> dict:
+    from interact.motion.steps import verb_table
+
+    return verb_table()
+
+
+def _length(route: np.ndarray) -> float:
+    return float(np.linalg.norm(np.diff(route, axis=0), axis=1).sum())
+
