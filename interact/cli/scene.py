@@ -8,6 +8,31 @@ PART_COLOURS = (
     (0.25, 0.75, 0.75), (0.85, 0.45, 0.65), (0.55, 0.55, 0.30), (0.45, 0.30, 0.20), (0.20, 0.35, 0.55),
 )
 FLOOR_COLOUR = (0.82, 0.82, 0.80)
+REST_COLOUR = (0.70, 0.70, 0.72)   # the part of a mesh no surface was found in
+
+
+def add_placement(p) -> None:
+    """`--up`, `--scale`, `--on-floor`: how a mesh file given as the scene is placed."""
+    p.add_argument("--up", help="a mesh file's up axis: z, y, -y, x, -x, -z or auto (default: Y for .obj/.glb/"
+                                ".gltf, Z otherwise)")
+    p.add_argument("--scale", help="a mesh file's units to metres: a factor (0.01 for centimetres) or auto "
+                                   "(default: guessed from its size)")
+    p.add_argument("--on-floor", action="store_true", default=None,
+                   help="move a mesh file down (or up) so the floor it stands on is at z = 0")
+
+
+def load_scene(name, args):
+    """The scene `name` with the placement options of `args` (see `add_placement`)."""
+    import sys
+
+    from interact.scene import Scene
+
+    scene = Scene.load(name, up=getattr(args, "up", None), scale=getattr(args, "scale", None),
+                       on_floor=getattr(args, "on_floor", None))
+    for o in scene.objects:
+        for note in o.notes:
+            print(f"interact: {note}", file=sys.stderr)
+    return scene
 
 
 def register(sub) -> None:
@@ -19,6 +44,7 @@ def register(sub) -> None:
     ss = s.add_subparsers(dest="scene_command", metavar="ACTION")
     show = ss.add_parser("show", help="render a picture of a scene with its parts coloured")
     show.add_argument("scene")
+    add_placement(show)
     show.add_argument("--out", default="scene.png", help="PNG path (default scene.png)")
     show.add_argument("--views", default="back,side,top",
                       help="comma-separated views from interact.viz.VIEWS (default back,side,top: "
@@ -28,10 +54,12 @@ def register(sub) -> None:
 
     info = ss.add_parser("info", help="print a scene's objects, parts, affordances and fronts")
     info.add_argument("scene")
+    add_placement(info)
     info.set_defaults(func=_cmd_info)
 
     sdf = ss.add_parser("sdf", help="build (or load from the cache) a scene's SDF grids and report them")
     sdf.add_argument("scene")
+    add_placement(sdf)
     sdf.set_defaults(func=_cmd_sdf)
 
     ex = ss.add_parser("export-prox", help="write a scene's SDF as PROX files NAME_sdf.npy + NAME.json")
@@ -53,9 +81,7 @@ def _cmd_scenes(args) -> int:
 def _cmd_info(args) -> int:
     import numpy as np
 
-    from interact.scene import Scene
-
-    scene = Scene.load(args.scene)
+    scene = load_scene(args.scene, args)
     print(scene.summary())
     for o in scene.objects:
         print(f"  {o.name}: front {np.round(o.front, 3).tolist()}, facing {np.round(o.facing, 3).tolist()}")
@@ -69,15 +95,13 @@ def _cmd_info(args) -> int:
 def _cmd_sdf(args) -> int:
     import time
 
-    from interact.scene import Scene
-
-    scene = Scene.load(args.scene)
+    scene = load_scene(args.scene, args)
     t = time.perf_counter()
     grid = scene.sdf_grid()
     print(f"{scene.name}: {grid} in {time.perf_counter() - t:.2f} s")
     for st in scene.sdf_stats:
         print(f"  {st['target']}: {st['shape']} at {st['voxel'] * 100:.2f} cm, "
-              f"{'cache hit' if st['cached'] else 'built'} in {st['seconds']:.2f} s")
+              f"inside by {st.get('inside', 'closed')}, {'cache hit' if st['cached'] else 'built'} in {st['seconds']:.2f} s")
     return 0
 
 
@@ -91,11 +115,12 @@ def _cmd_export(args) -> int:
 
 
 def _cmd_show(args) -> int:
+    import numpy as np
+
     from interact.errors import InteractError
-    from interact.scene import Scene
     from interact.viz.render import render_views
 
-    scene = Scene.load(args.scene)
+    scene = load_scene(args.scene, args)
     try:
         w, h = (int(v) for v in args.size.lower().split("x"))
     except ValueError:
@@ -106,10 +131,15 @@ def _cmd_show(args) -> int:
         for part, mesh in o.parts.items():
             if o.type == "floor":
                 items.append((mesh, FLOOR_COLOUR))
+            elif o.classes and part not in o.classes:      # the undiscovered rest of a mesh
+                items.append((mesh, REST_COLOUR))
             else:
                 items.append((mesh, PART_COLOURS[i % len(PART_COLOURS)]))
                 i += 1
-    target = scene.bounds
-    out = render_views(items, args.out, views=views, size=(w, h), target=target)
-    print(f"wrote {out} ({len(items)} parts, views {', '.join(views)})")
+    rooms = [o for o in scene.objects if o.walk_in]
+    room = None if not rooms else np.array([rooms[0].mesh().bounds[0], rooms[0].mesh().bounds[1]])
+    out = render_views(items, args.out, views=views, size=(w, h), target=scene.bounds,
+                       cut=None if room is None else dict(room=room, floor=scene.floor_height))
+    print(f"wrote {out} ({len(items)} parts, views {', '.join(views)}"
+          + (", cut away: ceiling and the walls nearest each camera)" if room is not None else ")"))
     return 0

@@ -52,6 +52,7 @@ class SceneObject:
     fronts: dict[str, tuple] = field(default_factory=dict)  # part -> (front, facing), world, where a part has its own
     notes: list[str] = field(default_factory=list)          # what loading decided (units, up axis, floor, parts)
     floor: float | None = None                  # world z of a standing floor found in the mesh (rooms)
+    walk_in: bool = False                       # a room or shelter: people go inside it
 
     def sdf_solids(self, keys=None) -> list[Solid]:
         """The solids of the object's SDF (`keys` None), or of some of its parts."""
@@ -169,7 +170,7 @@ def build_object(raw, path, base, TYPES, taken, pending=None) -> SceneObject:
         else:
             front_local = facing_local = m["facing"]
         analytic, source = None, str(raw.get("mesh")) if raw.get("mesh") else None
-        extra = dict(body=m["body"], inside=m["inside"], classes=m["classes"], notes=m["notes"],
+        extra = dict(body=m["body"], inside=m["inside"], classes=m["classes"], notes=m["notes"], walk_in=m["walk_in"],
                      fronts={k: (np.round(R @ a, 12) + 0.0, np.round(R @ b, 12) + 0.0) for k, (a, b) in m["fronts"].items()},
                      floor=None if m["floor"] is None else float(m["floor"] + position[2]))
     affs += _user_affordances(raw, name, path, solids, pending)

@@ -56,6 +56,7 @@ def render_views(
     size: tuple[int, int] = (640, 480),
     target=None,
     up: str = "z",
+    cut: dict | None = None,
 ) -> Path:
     """Render `meshes` from each named view and write one PNG with the views side by side.
 
@@ -66,6 +67,10 @@ def render_views(
     target: frame the camera on this bounding box ((2,3) array, or a mesh / list of meshes)
         instead of the union of all meshes. up: "z" (world frame) or "y" (SMPL model frame;
         the meshes are turned +Y up -> +Z up before rendering).
+    cut: cut-away views of a room (see `cutaway`): `room` (its (2,3) bounds), `floor` (z), and
+        `focus` ((2,3) box that must stay in sight, e.g. around a body); each view drops the
+        ceiling and what stands between its camera and the focus (or, without one, the walls
+        nearest the camera). Meshes inside the focus box are never cut.
     Returns the PNG path.
     """
     items = _normalise(meshes)
@@ -80,12 +85,56 @@ def render_views(
     geoms = [_to_open3d(mesh, rgb, up) for mesh, rgb in items]
     bbox = _bbox_of(target, up) if target is not None else _union_bbox(geoms)
 
-    frames = _render(geoms, bbox, views, width, height)
+    if cut is None:
+        frames = _render(geoms, bbox, views, width, height)
+    else:
+        frames = []
+        for view in views:
+            extrinsic = camera_pose(view, bbox if up == "z" else bbox, width, height)
+            eye = -extrinsic[:3, :3].T @ extrinsic[:3, 3]
+            kept = [(mesh.submesh([keep], append=True), rgb) if not keep.all() else (mesh, rgb)
+                    for mesh, rgb in items
+                    for keep in [cutaway(mesh, eye, cut.get("focus"), cut.get("room"), cut.get("floor"))]
+                    if keep.any()]
+            frames += _render([_to_open3d(mesh, rgb, up) for mesh, rgb in kept], bbox, [view], width, height)
     picture = np.concatenate(frames, axis=1)
     out_path = Path(out_path)
     out_path.parent.mkdir(parents=True, exist_ok=True)
     _write_png(out_path, picture)
     return out_path
+
+
+def cutaway(mesh, eye, focus=None, room=None, floor=None) -> np.ndarray:
+    """Which faces of `mesh` (world, +Z up) to keep for a camera at `eye` (3,): the mask drops
+    - the ceiling: faces higher than 1.9 m above the `floor` and above the `focus` box's top;
+    - with a `focus` box: faces in the cone from the eye to the box (those inside it stay);
+    - without one, in a `room` ((2,3) bounds): upright faces in the outer 30% of the room on the
+      sides that face the eye (its walls there).
+    The viewer can call this per camera move to hide what stands in the way."""
+    c = mesh.triangles_center
+    keep = np.ones(len(c), bool)
+    top = -np.inf if focus is None else float(np.asarray(focus)[1, 2]) + 0.3
+    if floor is not None or room is not None:
+        base = float(floor) if floor is not None else float(np.asarray(room)[0, 2])
+        keep &= c[:, 2] <= max(base + 1.9, top)
+    if focus is not None:
+        lo, hi = np.asarray(focus, float)
+        centre, radius = (lo + hi) / 2, float(np.linalg.norm(hi - lo)) / 2
+        v = centre - eye
+        t = (c - eye) @ v / max(v @ v, 1e-12)
+        perp = np.linalg.norm(c - eye - t[:, None] * v, axis=1)
+        inside = np.all((c >= lo - 0.05) & (c <= hi + 0.05), axis=1)
+        keep &= ~((t > 0) & (t < 1) & (perp < radius * t + 0.05) & ~inside)
+    elif room is not None:
+        lo, hi = np.asarray(room, float)
+        mid, half = (lo + hi) / 2, (hi - lo) / 2
+        look = (eye - mid)[:2]
+        upright = np.abs(mesh.face_normals[:, 2]) < 0.3
+        for axis in (0, 1):
+            for sign in (1.0, -1.0):
+                if sign * look[axis] > 0.3 * np.linalg.norm(look):
+                    keep &= ~(upright & (sign * (c[:, axis] - mid[axis]) > 0.7 * half[axis]))
+    return keep
 
 
 def _normalise(meshes) -> list:
