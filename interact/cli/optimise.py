@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import argparse
 
+from interact.cli.scene import add_placement, load_scene
+
 
 def register(sub) -> None:
     p = sub.add_parser("optimise", aliases=["optimize"], help="place a body in a scene from a sentence",
@@ -11,6 +13,7 @@ def register(sub) -> None:
                                    "scene_with_body.ply, report.json and preview.png into OUT.")
     p.add_argument("--text", required=True, help="the prompt, e.g. 'sitting on the bench'")
     p.add_argument("--scene", required=True, help="built-in scene name (interact scenes), YAML spec or mesh file")
+    add_placement(p)
     p.add_argument("--out", required=True, help="output folder (must not exist unless --overwrite)")
     p.add_argument("--body", default="default", help="'default' (the shipped open body) or a model file/folder")
     p.add_argument("--gender", default="neutral", choices=["neutral", "male", "female"])
@@ -40,8 +43,8 @@ def run(args: argparse.Namespace) -> int:
 
     out = Path(args.out)
     check_writable(out, args.overwrite)  # fail before any work
-    result = optimise(args.text, args.scene, body=args.body, config=args.config, device=args.device, seed=args.seed,
-                      candidates=args.candidates, iters=args.iters, top_k=args.top_k,
+    result = optimise(args.text, load_scene(args.scene, args), body=args.body, config=args.config, device=args.device,
+                      seed=args.seed, candidates=args.candidates, iters=args.iters, top_k=args.top_k,
                       progress=not args.quiet and sys.stderr.isatty(), gender=args.gender)
     for w in result.warnings:
         print(f"interact: warning: {w}", file=sys.stderr)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 
+from interact.cli.scene import add_placement, load_scene
 from interact.viz.viewer import help_text
 
 
@@ -14,6 +15,7 @@ def register(sub) -> None:
                        epilog=help_text(), formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("path", metavar="DIR", help="an `interact optimise` output folder, or a result.npz")
     p.add_argument("--scene", help="scene name or file (default: the one named in report.json)")
+    add_placement(p)
     p.add_argument("--body", help="body model file, for results made with a non-default body")
     p.add_argument("--candidate", type=int, help="candidate index to start on (default: the best)")
     p.add_argument("--width", type=int, default=1024, help="window width in pixels (default 1024)")
@@ -35,6 +37,6 @@ def run(args: argparse.Namespace) -> int:
     if args.screenshot_after is not None and args.screenshot_after < 0:
         raise InteractError("--screenshot-after must be zero or more seconds")
     script_keys(args.keys)  # a typo fails before the slow part
-    data = read_result(args.path, scene=args.scene, body=args.body)
+    data = read_result(args.path, scene=load_scene(args.scene, args) if args.scene else None, body=args.body)
     viewer = Viewer(data, width=args.width, height=args.height, candidate=args.candidate)
     return viewer.run(keys=args.keys, screenshot_after=args.screenshot_after)
