@@ -24,6 +24,7 @@ from interact.physics.scene_model import scene_geoms
 
 GRAVITY = 9.81
 PELVIS, NECK, HEAD = 0, 12, 15
+PENETRATION_VERTICES = 3000   # surface vertices whose penetration is tracked between the first and last frames
 
 
 @dataclass
@@ -89,12 +90,20 @@ def simulate(model, params: dict, scene, relations=(), settings: Settings | None
     with torch.no_grad():
         out = model(**{k: torch.as_tensor(v) for k, v in frames.items()})
     vertices, joints = out.vertices.numpy(), out.joints.numpy()
-    depth = np.maximum(-scene.sdf(vertices).min(1), 0.0)       # (T,) deepest vertex per frame
+    depth = _depths(scene, vertices, model.even_subset(PENETRATION_VERTICES))
     timings["measure"] = time.perf_counter() - t0
 
     report = _report(pb, model, geoms, run, joints, depth, relations, s, m)
     report["timings"] = {k: round(v, 3) for k, v in timings.items()}
     return Simulation(report=report, frames=frames, times=run["times"], vertices=vertices, joints=joints)
+
+
+def _depths(scene, vertices: np.ndarray, subset: np.ndarray) -> np.ndarray:
+    """(T,) deepest penetration per frame: every vertex in the first and last frames, an even
+    subset of the surface in between."""
+    depth = -scene.sdf(vertices[:, subset]).min(1)
+    depth[[0, -1]] = -scene.sdf(vertices[[0, -1]]).min(1)
+    return np.maximum(depth, 0.0)
 
 
 def _addresses(m, pb: PhysicsBody):
