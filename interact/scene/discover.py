@@ -105,7 +105,7 @@ def discover(mesh: trimesh.Trimesh, walk_in: bool) -> Discovery:
     found = []   # (class, patch, (backrest, armrests, facing) or None)
     for p in sorted((p for p in patches if p.cls), key=lambda p: -p.area):
         around = None
-        if p.cls in ("seat", "bench", "sofa", "bed") or (p.cls == "table" and p.half[1] < 0.225):
+        if p.cls in ("seat", "bench", "sofa", "bed", "perch") or (p.cls == "table" and p.half[1] < 0.225):
             back, arms, facing = _backrest(mesh, normals, p, taken)
             if back is not None:
                 around = (back, arms, facing)
@@ -115,6 +115,8 @@ def discover(mesh: trimesh.Trimesh, walk_in: bool) -> Discovery:
                     p.cls = "armchair"
             elif p.cls == "sofa":              # a long seat with nothing behind it
                 p.cls = "bench"
+            elif p.cls == "perch":             # a narrow ledge with nothing to lean on: a sill
+                continue
         found.append((p.cls, p, around))
     counts: dict[str, int] = {}
     for cls, _, _ in found:
@@ -169,7 +171,7 @@ def discover(mesh: trimesh.Trimesh, walk_in: bool) -> Discovery:
                 out.fronts[key] = (np.append(front, 0.0), -np.append(front, 0.0))
             out.affordances += _surface_affordances(key, cls, numbered)
     if walk_in:
-        for key, faces, normal in _walls(mesh, normals, taken, floor_z):
+        for key, faces, normal in _walls(mesh, normals, taken, floor_z, o3d_scene):
             taken[faces] = True
             out.parts[key], out.classes[key], out.normals[key] = faces, "wall", normal
             out.fronts[key] = (normal, normal)
@@ -345,8 +347,11 @@ def _width_across(p: Patch, d: np.ndarray) -> float:
 
 
 # ---------------------------------------------------------------------- walls and bars
-def _walls(mesh, normals, taken, floor_z: float, most: int = 8):
-    """Large vertical planes (at least 2 m^2 and 1.5 m tall): [(name, faces, normal into the room)]."""
+def _walls(mesh, normals, taken, floor_z: float, scene, most: int = 8):
+    """Large vertical planes (at least 2 m^2 and 1.5 m tall) with room in front of them (not the
+    outer layer of a thick wall): [(name, faces, normal into the room)]."""
+    import open3d as o3d
+
     vert = np.flatnonzero((np.abs(normals[:, 2]) < VERTICAL) & ~taken)
     if len(vert) == 0:
         return []
@@ -369,7 +374,12 @@ def _walls(mesh, normals, taken, floor_z: float, most: int = 8):
         if zs.max() - max(zs.min(), floor_z) < 1.5:
             continue
         nrm = canon[inv == g][0]
-        inward = nrm if (centre - c[inv == g].mean(0)[:2]) @ nrm >= 0 else -nrm
+        mid = c[inv == g].mean(0)
+        inward = nrm if (centre - mid[:2]) @ nrm >= 0 else -nrm
+        start = np.array([mid[0] + 0.02 * inward[0], mid[1] + 0.02 * inward[1], floor_z + 1.0])
+        ray = np.concatenate([start, [inward[0], inward[1], 0.0]])[None].astype(np.float32)
+        if float(scene.cast_rays(o3d.core.Tensor(ray))["t_hit"].numpy()[0]) < 0.3:
+            continue
         out.append((f"wall_{len(out) + 1}", faces, np.append(inward, 0.0)))
     return out
 
