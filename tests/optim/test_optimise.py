@@ -83,14 +83,14 @@ def test_deterministic_for_a_seed():
     (["--text", "sitting", "--scene", "bench", "--top-k", "0"], "--top-k must be at least 1"),
     (["--text", "sitting", "--scene", "bench", "--out", "/proc/interact-out"], "cannot write"),
 ])
-def test_cli_bad_input(tmp_path, args, pattern):
+def test_cli_bad_input(tmp_path, args, pattern, capsys):
+    from interact.cli import main
+
     out = Path(args[args.index("--out") + 1]) if "--out" in args else tmp_path / "out"
     args = args if "--out" in args else [*args, "--out", str(out)]
-    proc = subprocess.run([sys.executable, "-m", "interact", "optimise", *args, "--quiet"],
-                          capture_output=True, text=True, timeout=300)
-    assert proc.returncode == 2, proc.stderr
-    lines = proc.stderr.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("interact: error") and pattern in lines[0], proc.stderr
+    assert main(["optimise", *args, "--quiet"]) == 2
+    lines = capsys.readouterr().err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("interact: error") and pattern in lines[0], lines
     assert not out.exists()
 
 
