@@ -209,9 +209,13 @@ def _support_patches(mesh, normals) -> list[Patch]:
     scene = _raycaster(mesh)
     rays = np.concatenate([pts + [0.0, 0.0, 0.004], np.tile([0.0, 0.0, 1.0], (len(pts), 1))], 1).astype(np.float32)
     up = np.empty(len(pts), np.float32)
+    crossings = np.empty(len(pts), np.int64)
     for a in range(0, len(pts), 2_000_000):
-        up[a:a + 2_000_000] = scene.cast_rays(o3d.core.Tensor(rays[a:a + 2_000_000]))["t_hit"].numpy()
-    free = up >= 0.2
+        r = o3d.core.Tensor(rays[a:a + 2_000_000])
+        up[a:a + 2_000_000] = scene.cast_rays(r)["t_hit"].numpy()
+        crossings[a:a + 2_000_000] = scene.count_intersections(r).numpy()
+    # free above, and not inside a closed piece resting on it (an odd number of surfaces above)
+    free = (up >= 0.2) & (crossings % 2 == 0)
     pts, fidx, up = pts[free], fidx[free], np.minimum(up[free], 10.0)
     if len(pts) == 0:
         return []
@@ -228,8 +232,11 @@ def _support_patches(mesh, normals) -> list[Patch]:
     patches = []
     for k in np.flatnonzero(np.diff(bounds) * (CELL * 0.7) ** 2 >= MIN_AREA * 0.5):
         idx = order[bounds[k]:bounds[k + 1]]
+        idx = idx[np.argsort(cell_key[idx], kind="stable")]
         _, first = np.unique(cell_key[idx], return_index=True)
         cells = ijk[idx[first], :2]
+        room = np.maximum.reduceat(up[idx], first)      # per cell: free above anywhere in it (area-fair)
+        height = np.maximum.reduceat(pts[idx, 2], first)
         area = len(cells) * CELL * CELL
         if area < MIN_AREA:
             continue
@@ -245,8 +252,7 @@ def _support_patches(mesh, normals) -> list[Patch]:
         centre = centre + axes.T @ ((proj.max(0) + proj.min(0)) / 2)
         faces, n = np.unique(fidx[idx], return_counts=True)
         faces = faces[n * 2 >= total[faces]]   # a face most of whose samples lie elsewhere is another patch's
-        patches.append(Patch(faces, float(np.median(pts[idx, 2])), area, centre, axes, half,
-                             float(np.median(up[idx]))))
+        patches.append(Patch(faces, float(np.median(height)), area, centre, axes, half, float(np.median(room))))
     return patches
 
 
@@ -411,7 +417,7 @@ def _bars(mesh, taken, floor_z: float, most: int = 12):
         ext = proj.max(0) - proj.min(0)
         if ext[0] < 0.25 or ext[1] > 0.07:
             continue
-        if pts[:, 2].max() < floor_z + 0.3 or pts[:, 2].min() > floor_z + 2.0:
+        if pts[:, 2].max() < floor_z + 0.6 or pts[:, 2].min() > floor_z + 2.0:   # out of a standing hand's reach
             continue
         cls = "post" if abs(vt[0, 2]) > 0.8 else ("handle" if ext[0] < 0.4 else "rail")
         counts[cls] = counts.get(cls, 0) + 1

@@ -7,20 +7,13 @@ import trimesh
 
 from interact.scene import Scene
 from tests.scene.analytic import box_sdf
+from tests.scene.conftest import soup as _soup
 
 C, EXT = np.array([0.0, 0.0, 0.5]), np.array([0.6, 0.4, 0.3])
 
 
 def _box():
     return trimesh.creation.box(extents=EXT, transform=trimesh.transformations.translation_matrix(C))
-
-
-def _soup(mesh, rng):
-    """Every triangle on its own vertices, each with a random orientation."""
-    tri = mesh.triangles.copy()
-    flip = rng.random(len(tri)) < 0.5
-    tri[flip] = tri[flip][:, ::-1]
-    return trimesh.Trimesh(tri.reshape(-1, 3), np.arange(len(tri) * 3).reshape(-1, 3), process=False)
 
 
 def _faulty(kind: str) -> trimesh.Trimesh:
@@ -60,31 +53,6 @@ def test_faulty_furniture_keeps_its_inside(tmp_path, kind, method):
     assert np.all(exact[:3] < 0) and np.all(exact[3:] > 0)
     assert np.allclose(exact, want, atol=2e-3)
     assert np.allclose(grid, want, atol=s.sdf_grid().voxel_size)
-
-
-def _room(tmp_path):
-    """A one-sided room shell (normals into the room, 5 x 4 x 2.6 m) on a 12 cm floor slab, with a
-    closed counter (0.9 m), an open-backed cabinet and a chair made of boxes as a triangle soup."""
-    rng = np.random.default_rng(1)
-    shell = trimesh.creation.box(extents=[5.0, 4.0, 2.6], transform=trimesh.transformations.translation_matrix(
-        [0, 0, 0.12 + 1.3]))
-    shell.invert()                                   # one-sided walls seen from inside
-    slab = trimesh.creation.box(bounds=[[-2.5, -2.0, 0.0], [2.5, 2.0, 0.12]])
-    counter = trimesh.creation.box(bounds=[[-2.4, 1.2, 0.12], [0.6, 1.9, 1.02]])
-    seat = trimesh.creation.box(bounds=[[1.0, -1.0, 0.55], [1.45, -0.55, 0.6]])
-    back = trimesh.creation.box(bounds=[[1.0, -1.0, 0.6], [1.45, -0.95, 1.05]])
-    legs = [trimesh.creation.box(bounds=[[x, y, 0.12], [x + 0.04, y + 0.04, 0.55]])
-            for x in (1.0, 1.41) for y in (-1.0, -0.59)]
-    chair = _soup(trimesh.util.concatenate([seat, back] + legs), rng)
-    room = trimesh.util.concatenate([shell, slab, counter, chair])
-    path = tmp_path / "kitchen.ply"
-    room.export(path)
-    return path
-
-
-@pytest.fixture(scope="module")
-def room(tmp_path_factory):
-    return Scene.load(_room(tmp_path_factory.mktemp("room")))
 
 
 def test_room_air_is_free_and_its_furniture_solid(room):

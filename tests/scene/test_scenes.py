@@ -1,6 +1,5 @@
 """Built-in scenes, the Scene API, user meshes (files, parts, glTF nodes, open meshes)."""
 
-import warnings
 
 import numpy as np
 import pytest
