@@ -91,6 +91,7 @@ def summary(r: dict) -> str:
     lines.append("torques    " + ", ".join(f"{k} {t['mean_nm']:.0f} N m ({100 * t['load']:.0f}% of limit)"
                                            for k, t in top)
                  + (f"; at the limit: {', '.join(r['strained_joints'])}" if r["strained_joints"] else ""))
+    lines += [f"warning    {w}" for w in r.get("warnings", [])]
     lines.append("time       " + "  ".join(f"{k} {v:.2f}s" for k, v in r["timings"].items()))
     return "\n".join(lines)
 

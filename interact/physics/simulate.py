@@ -94,6 +94,7 @@ def simulate(model, params: dict, scene, relations=(), settings: Settings | None
     timings["measure"] = time.perf_counter() - t0
 
     report = _report(pb, model, geoms, run, joints, depth, relations, s, m)
+    report["warnings"] = _warnings(scene, pb)
     report["timings"] = {k: round(v, 3) for k, v in timings.items()}
     return Simulation(report=report, frames=frames, times=run["times"], vertices=vertices, joints=joints)
 
@@ -245,6 +246,16 @@ def _report(pb: PhysicsBody, model, geoms, run, joints, depth, relations, s: Set
                    mesh_volume_m3=round(pb.mesh_volume, 5), widened_limits=pb.widened),
         settings=asdict(s),
     )
+
+
+def _warnings(scene, pb: PhysicsBody) -> list[str]:
+    out = []
+    if scene.prox_grid is not None:
+        out.append(f"scene {scene.name} is a PROX SDF without meshes: only its floor and mesh objects collide")
+    if pb.widened:
+        out.append("the pose is beyond the optimiser's joint limits at " + ", ".join(pb.widened)
+                   + "; those limits were widened to admit it")
+    return out
 
 
 def _angle(a, b) -> float:

@@ -131,3 +131,40 @@ def test_every_model_joint_belongs_to_a_body_segment(kind):
         while k > 21:
             k = parents[k]
         assert seg[j] == k
+
+
+def smpl_layout(model: BodyModel) -> BodyModel:
+    """The default body re-rigged as an SMPL file (24 joints): each hand's finger joints merged
+    into one hand joint, as SMPL has."""
+    from dataclasses import replace
+
+    d = model.data
+    W, Jr = np.asarray(d.weights), np.asarray(d.J_regressor)
+    parents = np.asarray(d.parents)
+    seg = segment_of_joint(parents)
+    weights = np.zeros((W.shape[0], 24), np.float32)
+    weights[:, :22] = W[:, :22]
+    reg = np.zeros((24, Jr.shape[1]), np.float32)
+    reg[:22] = Jr[:22]
+    for hand, wrist in ((22, 20), (23, 21)):
+        fingers = [j for j in range(22, len(parents)) if seg[j] == wrist]
+        weights[:, hand] = W[:, fingers].sum(1)
+        reg[hand] = Jr[fingers].mean(0)
+    data = replace(d, kind="smpl", weights=weights, J_regressor=reg, parents=np.append(parents[:22], [20, 21]),
+                   posedirs=None, hands_components={}, hands_mean={}, source="default-as-smpl")
+    return BodyModel(data)
+
+
+def test_an_smpl_layout_body_simulates_alike(body, scenes):
+    """The same mesh rigged as SMPL (hand joints, 69-wide body_pose) weighs the same and sits as
+    stably on the bench."""
+    from interact.physics.simulate import simulate
+
+    smpl = smpl_layout(body)
+    assert smpl.kind == "smpl" and smpl.num_joints == 24
+    params = seated(smpl)
+    sim = simulate(smpl, params, scenes["bench"], [dict(body_part="buttocks", object_part="bench.seat")])
+    r = sim.report
+    assert r["mass_kg"] == pytest.approx(build_body(body, seated(body)).mass, rel=0.005)
+    assert r["stable"] and r["contacts"][0]["weight_share"] > 0.5
+    assert sim.frames["body_pose"].shape[1] == params["body_pose"].shape[1]

@@ -32,7 +32,7 @@ def test_seated_on_the_bench_is_stable_and_the_seat_carries_the_weight(runs):
     seat, soles = r["contacts"]
     assert seat["weight_share"] > 0.5 and seat["weight_share"] > soles["weight_share"] > 0.0
     assert r["support_share"] == pytest.approx(1.0, abs=0.05)     # seat and floor carry it all
-    assert r["penetration"]["peak_m"] < 0.01 and not r["strained_joints"]
+    assert r["penetration"]["peak_m"] < 0.01 and not r["strained_joints"] and r["warnings"] == []
 
 
 def test_lying_on_the_bed_is_stable_on_the_mattress(runs):
