@@ -1,7 +1,8 @@
 """motion.npz: the AMASS layout (`poses (T, 3J)` axis-angle root, body, then hands; `trans (T, 3)`;
 `betas (K,)`; `gender`; `mocap_framerate`), world frame +Z up as AMASS, plus our smplx-style
 per-frame parameters (`global_orient`, `body_pose`, `left_hand_pose`, `right_hand_pose`,
-`transl`, each (T, D)) and the posed `joints (T, J, 3)`.
+`transl`, each (T, D)), the posed `joints (T, J, 3)` and `planted (T, 2)` (left, right foot
+bears weight).
 
 AMASS stores hand poses without a hand mean (its SMPL+H is used with flat_hand_mean=True); for
 a model with a hand mean, `poses` holds the mean added in, so a flat-hand-mean model reproduces
@@ -36,8 +37,11 @@ def amass_arrays(body, params: dict, fps: int, gender: str = "neutral") -> dict:
             "flat_hand_mean": np.array(True)}
 
 
-def write_npz(path, body, params: dict, fps: int, joints: np.ndarray, gender: str = "neutral") -> Path:
+def write_npz(path, body, params: dict, fps: int, joints: np.ndarray, gender: str = "neutral",
+              planted: np.ndarray | None = None) -> Path:
     arrays = amass_arrays(body, params, fps, gender)
+    if planted is not None:
+        arrays["planted"] = np.asarray(planted, bool)          # (T, 2) left, right foot bears weight
     arrays.update({k: np.asarray(params[k], np.float32) for k in SMPLX_KEYS if k in params})
     arrays["joints"] = np.asarray(joints, np.float32)
     arrays["fps"] = np.array(fps)

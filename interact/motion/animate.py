@@ -88,7 +88,7 @@ class Motion:
 
         t0 = time.perf_counter()
         folder = Path(folder)
-        write_npz(folder / "motion.npz", self.body, self.params, self.fps, self.joints)
+        write_npz(folder / "motion.npz", self.body, self.params, self.fps, self.joints, planted=self.planted)
         write_bvh(folder / "motion.bvh", self.body, self.params, self.fps)
         write_glb(folder / "motion.glb", self.body, self.params, self.fps)
         self.timings["files"] = time.perf_counter() - t0
@@ -180,7 +180,11 @@ def measure(motion: Motion, planner) -> None:
     for seg in motion.segments:
         if seg.step < 0 or seg.verb == "end":
             continue
-        reports.append(step_report(motion, planner, seg))
+        rep = step_report(motion, planner, seg)
+        sl = slice(seg.start, seg.end)
+        rep["metrics"] = metrics.foot_skating(verts[sl], motion.body, planner.fm, motion.fps, motion.planted[sl])
+        rep["metrics"]["penetration_max_m"] = round(float(np.maximum(-sdf[sl], 0).max()), 4)
+        reports.append(rep)
     by_step = {}
     for r in reports:
         by_step.setdefault(r["step"], []).append(r["holds"])

@@ -60,9 +60,9 @@ def _smooth(x: np.ndarray) -> np.ndarray:
 
 def walk(k: Kinematics, fm, path: np.ndarray, entry: dict, fps: int, start_heading: float,
          final_feet: np.ndarray | None = None, final_heading: float | None = None,
-         hand_pose: dict | None = None) -> Walk:
-    """Walk (run, climb) along `path` (M, 2). `final_feet` (2, 2): where the left and right
-    ankles must end (the next key state's feet)."""
+         hand_pose: dict | None = None, start_feet: np.ndarray | None = None) -> Walk:
+    """Walk (run, climb) along `path` (M, 2). `start_feet`, `final_feet` (2, 2): where the left
+    and right ankles are at the start and must be at the end (the next key state's feet)."""
     L = k.leg_length
     speed = math.sqrt(entry.get("froude", 0.16) * G * L)
     pts, s = _resample(np.asarray(path, float))
@@ -87,35 +87,39 @@ def walk(k: Kinematics, fm, path: np.ndarray, entry: dict, fps: int, start_headi
         """Slide a footstep along the path to where heel and toe stand at one height."""
         best = None
         for d in np.linspace(-0.45 * step, 0.45 * step, 19):
-            p, t, nrm = at(min(max(si + d, 0), S))
+            sd = min(max(si + d, 0), S)
+            p, t, nrm = at(sd)
             c = p + side * half_width * nrm
             hz = fm.height_at(np.stack([c - HEEL * t, c, c + TOE * t]))
             cost = (hz.max() - hz.min()) * 10 + abs(d)
             if best is None or cost < best[0]:
-                best = (cost, c, t, float(np.median(hz)))
+                best = (cost, c, t, float(np.median(hz)), sd)
         return best[1:]
 
     # footsteps: index 0 = left, 1 = right; the right foot leads
     p0, t0, n0 = at(0.0)
     start_f = np.array([math.cos(start_heading), math.sin(start_heading)])
     start_n = np.array([-start_f[1], start_f[0]])
-    steps = [(0, p0 + half_width * start_n, start_f, float(fm.height_at(p0)[0]), 0.0),
-             (1, p0 - half_width * start_n, start_f, float(fm.height_at(p0)[0]), 0.0)]
+    steps = [(0, p0 + half_width * start_n, start_f, float(fm.height_at(p0)[0]), 0.0, 0.0),
+             (1, p0 - half_width * start_n, start_f, float(fm.height_at(p0)[0]), 0.0, 0.0)]
+    if start_feet is not None:
+        steps = [(f, np.asarray(start_feet[f], float), start_f, float(fm.height_at(start_feet[f])[0]), 0.0, 0.0)
+                 for f in (0, 1)]
     side_of = {0: 1.0, 1: -1.0}
     for i in range(1, n_steps + 2):
         foot = 1 if i % 2 == 1 else 0
         si = min(i * step, S)
         if i >= n_steps:
             si = S
-        c, t, z = flat(si, side_of[foot]) if si < S else (at(S)[0] + side_of[foot] * half_width * at(S)[2], at(S)[1],
-                                                           float(fm.height_at(at(S)[0])[0]))
-        steps.append((foot, c, t, z, i * Ts))
+        c, t, z, sd = flat(si, side_of[foot]) if si < S else (at(S)[0] + side_of[foot] * half_width * at(S)[2],
+                                                               at(S)[1], float(fm.height_at(at(S)[0])[0]), S)
+        steps.append((foot, c, t, z, (i + 0.5) * Ts, sd))      # half a step of standing first
     if final_feet is not None:                       # end exactly on the next state's feet
         for j in (-2, -1):
             foot = steps[j][0]
             c = np.asarray(final_feet[foot], float)
             fh = final_heading if final_heading is not None else math.atan2(steps[j][2][1], steps[j][2][0])
-            steps[j] = (foot, c, np.array([math.cos(fh), math.sin(fh)]), float(fm.height_at(c)[0]), steps[j][4])
+            steps[j] = (foot, c, np.array([math.cos(fh), math.sin(fh)]), float(fm.height_at(c)[0]), steps[j][4], S)
     t_end = steps[-1][4] + 0.4
     n = max(2, int(round(t_end * fps)) + 1)
     time = np.arange(n) / fps
@@ -138,7 +142,11 @@ def walk(k: Kinematics, fm, path: np.ndarray, entry: dict, fps: int, start_headi
             if sw.any():
                 u = (time[sw] - lift) / (b[4] - lift)
                 horiz = _smooth((u - 0.1) / 0.8)[:, None]
-                c = a[1] + horiz * (b[1] - a[1])
+                # along the path (not the chord: a swing foot keeps off what the path goes round)
+                sa, sb = a[5], b[5]
+                base = np.array([at(sa + h * (sb - sa))[0] for h in horiz[:, 0]])
+                off_a, off_b = a[1] - at(sa)[0], b[1] - at(sb)[0]
+                c = base + (1 - horiz) * off_a + horiz * off_b
                 rise = b[3] - a[3]
                 clear = 0.06 + max(rise, 0.0)
                 z = a[3] + rise * _smooth(u / 0.6) + clear * np.sin(math.pi * u) * (1 - 0.5 * (rise > 0))
@@ -151,7 +159,7 @@ def walk(k: Kinematics, fm, path: np.ndarray, entry: dict, fps: int, start_headi
                 foot_heading[sw, foot] = hh
     # pelvis: between the feet (smoothed), at standing height above their support, facing the way it goes
     mid = 0.5 * (ankle[:, 0, :2] + ankle[:, 1, :2])
-    sigma = max(1.0, 0.5 * Ts * fps)
+    sigma = max(1.0, 0.3 * Ts * fps)
     mid_s = gaussian_filter1d(mid, sigma, axis=0, mode="nearest")
     support = gaussian_filter1d(0.5 * (ankle[:, 0, 2] + ankle[:, 1, 2]) - ankle_h, sigma, mode="nearest")
     neutral = k.neutral()
@@ -188,6 +196,9 @@ def _place(ankle, toe, planted, foot_heading, sel, foot, st, ankle_h, toe_fwd, t
 def _gait_pose(base: np.ndarray, time: np.ndarray, steps: list, Ts: float, n: int) -> np.ndarray:
     """Leg and arm swing from each leg's phase (0 at its heel strike), blended in while moving."""
     pose = np.repeat(base[None], n, 0).reshape(n, 21, 3).copy()
+    for side, sign in (("left", 1.0), ("right", -1.0)):      # arms close to the trunk, elbows a little bent
+        pose[:, J[f"{side}_shoulder"] - 1] = np.radians([0.0, 0.0, -78.0 * sign])
+        pose[:, J[f"{side}_elbow"] - 1] = np.radians([0.0, -20.0 * sign, 0.0])
     moving = _smooth(np.minimum(time / Ts, (steps[-1][4] - time) / Ts + 0.5))
     for foot, name in ((0, "left"), (1, "right")):
         strikes = np.array([st[4] for st in steps if st[0] == foot and st[4] > 0] or [Ts])

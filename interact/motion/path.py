@@ -15,8 +15,10 @@ import numpy as np
 from interact.errors import InteractError
 
 CELL = 0.05          # metres per grid cell
-BODY_RADIUS = 0.22   # clearance a walking body needs around its centre line at chest and head height
-FOOT_REACH = 0.2     # no higher top than a stair's rise within this distance of a walker's centre line
+BODY_RADIUS = 0.32  # clearance a walking body needs around its centre line at chest and head height
+FOOT_REACH = 0.28    # no higher top than a stair's rise within this distance of a walker's centre line
+LEDGE = 0.1          # no drop of more than a stair's rise this close to a walker's centre line
+MARGIN = 0.25        # extra room a path keeps from obstacles where it can
 MAX_RISE = 0.22      # the highest step a walker takes (a stair's rise)
 HEADROOM = 2.1       # rays start this far above the floor: ceilings and lamps above do not block
 
@@ -29,6 +31,20 @@ class FloorMap:
     height: np.ndarray     # (nx, ny) top surface z under each cell (-inf where nothing is)
     free: np.ndarray       # (nx, ny) bool: a body may stand here
     cell: float = CELL
+
+    @property
+    def clearance(self) -> np.ndarray:
+        """(nx, ny) metres from each free cell to the nearest cell that is not free."""
+        if getattr(self, "_clearance", None) is None:
+            from scipy.ndimage import distance_transform_edt
+
+            self._clearance = distance_transform_edt(self.free) * self.cell
+        return self._clearance
+
+    def clearance_at(self, xy: np.ndarray) -> np.ndarray:
+        xy = np.atleast_2d(xy)
+        idx = np.clip(np.round((xy - self.origin) / self.cell).astype(int), 0, np.array(self.free.shape) - 1)
+        return self.clearance[idx[:, 0], idx[:, 1]]
 
     def index(self, xy) -> tuple[int, int]:
         i = np.clip(np.round((np.asarray(xy) - self.origin) / self.cell).astype(int), 0, np.array(self.free.shape) - 1)
@@ -84,7 +100,7 @@ def floor_map(scene, cell: float = CELL, radius: float = BODY_RADIUS) -> FloorMa
     t = rs.cast_rays(o3d.core.Tensor(rays))["t_hit"].numpy()
     height = np.where(np.isfinite(t), z0 + HEADROOM - t, -np.inf).reshape(nx, ny)
     # a cell is free when everything within a stride's reach is no more than a stair's rise above
-    # it and no ledge is next to it, and the air at chest and head height is clear for the body
+    # it and no ledge is next to it, and the air at hip, chest and head height is clear for the body
     from scipy.ndimage import maximum_filter, minimum_filter
 
     def disc(radius):
@@ -94,10 +110,11 @@ def floor_map(scene, cell: float = CELL, radius: float = BODY_RADIUS) -> FloorMa
 
     finite = np.where(np.isfinite(height), height, -10.0)
     hmax = maximum_filter(finite, footprint=disc(FOOT_REACH), mode="nearest")
-    hmin = minimum_filter(finite, footprint=disc(0.5 * FOOT_REACH), mode="nearest")
-    free = np.isfinite(height) & (hmax - finite < MAX_RISE) & (finite - hmin < MAX_RISE)
-    above = np.concatenate([np.column_stack([gx.ravel(), gy.ravel(), finite.ravel() + dz]) for dz in (0.9, 1.4)])
-    free &= scene.sdf(above, exact=True).reshape(2, nx, ny).min(0) > radius
+    near_max = maximum_filter(finite, footprint=disc(LEDGE), mode="nearest")   # what a foot stands on here
+    near_min = minimum_filter(finite, footprint=disc(LEDGE), mode="nearest")
+    free = np.isfinite(height) & (hmax - near_max < MAX_RISE) & (near_max - near_min < MAX_RISE)
+    above = np.concatenate([np.column_stack([gx.ravel(), gy.ravel(), finite.ravel() + dz]) for dz in (0.6, 0.9, 1.4)])
+    free &= scene.sdf(above, exact=True).reshape(3, nx, ny).min(0) > radius
     r = max(1, int(round(radius / cell)))
     # keep a margin from the floor's edge
     edge = np.zeros_like(free)
@@ -112,6 +129,8 @@ def plan(fm: FloorMap, start, goal) -> np.ndarray:
     s = fm.index(start if fm.is_free(start)[0] else fm.nearest_free(start))
     g = fm.index(goal if fm.is_free(goal)[0] else fm.nearest_free(goal))
     free, h = fm.free, fm.height
+    # prefer paths with room to spare: a step within MARGIN of an obstacle costs up to 3x
+    penalty = 1.0 + 2.0 * np.clip(1.0 - fm.clearance / MARGIN, 0.0, 1.0)
     nx, ny = free.shape
     moves = [(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)]
     dist = {s: 0.0}
@@ -127,7 +146,7 @@ def plan(fm: FloorMap, start, goal) -> np.ndarray:
                 continue
             if abs(h[nb] - h[cur]) > MAX_RISE:
                 continue
-            d = dist[cur] + math.hypot(dx, dy) + 2.0 * abs(h[nb] - h[cur]) / fm.cell
+            d = dist[cur] + math.hypot(dx, dy) * penalty[nb] + 2.0 * abs(h[nb] - h[cur]) / fm.cell
             if d < dist.get(nb, math.inf):
                 dist[nb] = d
                 came[nb] = cur
@@ -147,6 +166,9 @@ def _clear(fm: FloorMap, a: np.ndarray, b: np.ndarray) -> bool:
     n = max(2, int(np.linalg.norm(b - a) / (0.5 * fm.cell)))
     line = a + np.linspace(0, 1, n)[:, None] * (b - a)
     if not fm.is_free(line).all():
+        return False
+    room = min(MARGIN, float(fm.clearance_at(np.stack([a, b])).min()))   # no shortcut closer to obstacles
+    if fm.clearance_at(line).min() < room - 1e-6:
         return False
     z = fm.height_at(line)
     return bool(np.all(np.abs(np.diff(z)) <= MAX_RISE))

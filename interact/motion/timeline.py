@@ -264,7 +264,8 @@ class Planner:
                 goal = self._front_of(step.object)
             route = path.plan(self.fm, xy0, goal)
         hands = {key: cur[key] for key in ("left_hand_pose", "right_hand_pose") if key in cur}
-        w = gait.walk(self.k, self.fm, route, step.entry, self.fps, h0, final_feet, final_h, hands)
+        w = gait.walk(self.k, self.fm, route, step.entry, self.fps, h0, final_feet, final_h, hands,
+                      start_feet=self.tl.last_feet()[1])
         # begin from the current body exactly: blend the first frames from it
         start, end = self.tl.add(w.frames, w.planted, w.ankle, w.toe)
         seg = Segment(i, step.verb, "locomotion", start, end, step.text, path=route,
@@ -336,7 +337,8 @@ class Planner:
                     if self.tl.grounded(target.params).all():
                         final = tf
                     w = gait.walk(self.k, self.fm, route, _table()["walk"], self.fps, heading(self.k.joints(cur)),
-                                  final, heading(tj) if final is not None else None, hands)
+                                  final, heading(tj) if final is not None else None, hands,
+                                  start_feet=self.tl.last_feet()[1])
                     start, end = self.tl.add(w.frames, w.planted, w.ankle, w.toe)
                     self._blend_in(start, cur)
                     self.tl.segments.append(Segment(i, "walk", "locomotion", start, end, f"walk to {step.object}",
@@ -421,7 +423,7 @@ class Planner:
         route = np.stack([xy0, xy0 + 0.15 * f])
         entry = dict(_table()["walk"], step=0.1)
         hands = {key: cur[key] for key in ("left_hand_pose", "right_hand_pose") if key in cur}
-        w = gait.walk(self.k, self.fm, route, entry, self.fps, h0, None, None, hands)
+        w = gait.walk(self.k, self.fm, route, entry, self.fps, h0, None, None, hands, start_feet=self.tl.last_feet()[1])
         start, end = self.tl.add(w.frames, w.planted, w.ankle, w.toe)
         self._blend_in(start, cur)
         self.tl.segments.append(Segment(i, step.verb, "turn", start, end, step.text, path=route,

@@ -34,10 +34,66 @@ class TrajectoryConfig:
     pose_velocity: float = 0.5
     pin: float = 20.0
     prior: float = 0.05
-    penetration: float = 3000.0
+    penetration: float = 30000.0
     balance: float = 20.0
     pair: float = 200.0
     limits: float = 5.0
+    ik_iters: int = 80
+    knot: int = 3
+
+
+def _hat_basis(T: int, knots: np.ndarray) -> np.ndarray:
+    """(T, K) linear interpolation weights from control frames `knots` to every frame."""
+    B = np.zeros((T, len(knots)))
+    t = np.arange(T)
+    k = np.clip(np.searchsorted(knots, t, side="right") - 1, 0, len(knots) - 2)
+    w = (t - knots[k]) / np.maximum(knots[k + 1] - knots[k], 1)
+    B[t, k] = 1 - w
+    B[t, k + 1] += w
+    return B
+
+
+LEGS = [J[f"{s}_{p}"] - 1 for s in ("left", "right") for p in ("hip", "knee", "ankle")]   # body_pose rows
+
+
+def leg_ik(body, x0: dict, fixed: dict, target: torch.Tensor, weight: torch.Tensor, iters: int) -> dict:
+    """Legs (hips, knees, ankles) and pelvis height per frame so the feet reach their targets:
+    joints only (no skin), smooth over time, within the joint limits. The initial guess for the
+    whole-body optimisation."""
+    if iters <= 0 or float(weight.sum()) == 0:
+        return x0
+    shaped = body.shaped(vertex_ids=np.arange(4))
+    T = x0["transl"].shape[0]
+    legs = torch.zeros(T, len(LEGS), 3, requires_grad=True)
+    dz = torch.zeros(T, 1, requires_grad=True)
+    limits = joint_limits()
+    opt = torch.optim.LBFGS([legs, dz], lr=1.0, max_iter=iters, history_size=20, line_search_fn="strong_wolfe")
+    idx = torch.tensor(LEGS)
+    foot_idx = torch.tensor([list(p) for p in FOOT_JOINTS])
+    w = weight[..., None]
+
+    def compose():
+        pose = x0["body_pose"].reshape(T, -1, 3).clone()
+        pose[:, idx] = pose[:, idx] + legs
+        transl = x0["transl"] + torch.cat([torch.zeros(T, 2), dz], 1)
+        return {"global_orient": x0["global_orient"], "body_pose": pose.reshape(T, -1), "transl": transl}
+
+    def closure():
+        opt.zero_grad()
+        x = compose()
+        j = shaped(**x, **fixed).joints
+        err = ((j[:, foot_idx] - target) ** 2).sum(-1)                 # (T, 2, 2)
+        loss = 1e3 * (w * err).sum() / max(1.0, float(weight.sum()))
+        loss = loss + 10.0 * limit_penalty(x["body_pose"], limits).mean()
+        acc = legs[2:] - 2 * legs[1:-1] + legs[:-2]
+        loss = loss + 1.0 * (acc ** 2).sum((1, 2)).mean() + 0.01 * (legs ** 2).sum((1, 2)).mean()
+        loss = loss + 50.0 * ((dz[2:] - 2 * dz[1:-1] + dz[:-2]) ** 2).mean() + 0.5 * (dz ** 2).mean()
+        loss.backward()
+        return loss
+
+    opt.step(closure)
+    with torch.no_grad():
+        return {k: v.detach().clone() for k, v in compose().items()}
 
 
 def fill_targets(arrays: dict, joints0: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -90,26 +146,37 @@ def _optimise(body, scene, arrays, pairs, cfg, progress):
     with torch.no_grad():
         joints0 = shaped(**x0, **fixed).joints.numpy()
     target, weight = fill_targets(arrays, joints0)
-    joints0_t = torch.as_tensor(joints0[:, :22], **f32)
     planted = torch.as_tensor(arrays["planted"], **f32)
     swing_w = torch.as_tensor(weight, **f32) * (1 - planted)
     plant_w = planted
     target = torch.as_tensor(target, **f32)
+    t_ik = time.perf_counter()
+    x0 = leg_ik(body, x0, fixed, target, torch.as_tensor(weight, **f32), cfg.ik_iters)
+    with torch.no_grad():
+        joints0 = shaped(**x0, **fixed).joints.numpy()
+    ik_seconds = time.perf_counter() - t_ik
+    joints0_t = torch.as_tensor(joints0[:, :22], **f32)
     pin = torch.as_tensor(arrays["pin"], **f32)
     grid = scene.sdf_grid()
     limits = joint_limits()
-    delta = {k: torch.zeros_like(v, requires_grad=True) for k, v in x0.items()}
+    # corrections live on control frames every `knot` frames, linearly interpolated between them:
+    # no frame can jitter on its own
+    knots = np.unique(np.concatenate([np.arange(0, T, cfg.knot), [T - 1]]))
+    interp = torch.as_tensor(_hat_basis(T, knots), **f32)              # (T, K)
+    control = {k: torch.zeros(len(knots), v.shape[1], requires_grad=True) for k, v in x0.items()}
+    delta = {k: interp @ c for k, c in control.items()}
     # Adam steps every parameter by about its learning rate: small ones for the root keep frames
     # that need no correction from drifting
-    opt = torch.optim.Adam([{"params": [delta["body_pose"]], "lr": cfg.lr},
-                            {"params": [delta["global_orient"]], "lr": 0.4 * cfg.lr},
-                            {"params": [delta["transl"]], "lr": 0.25 * cfg.lr}])
+    opt = torch.optim.Adam([{"params": [control["body_pose"]], "lr": cfg.lr},
+                            {"params": [control["global_orient"]], "lr": 0.4 * cfg.lr},
+                            {"params": [control["transl"]], "lr": 0.25 * cfg.lr}])
     sched = torch.optim.lr_scheduler.LambdaLR(opt, lambda i: max(0.05, 1.0 - i / max(cfg.iters, 1)))
     both = (planted[:, 0] * planted[:, 1]) * (pin < 1.0)
     pair_idx = [(f, J[a], J[b], d) for f, a, b, d in pairs if f < T]
     foot_idx = torch.tensor([list(p) for p in FOOT_JOINTS])
     terms = {}
     for it in range(cfg.iters):
+        delta = {k: interp @ c for k, c in control.items()}
         x = {k: x0[k] + delta[k] for k in x0}
         out = shaped(**x, **fixed)
         j, v = out.joints, out.vertices
@@ -146,8 +213,9 @@ def _optimise(body, scene, arrays, pairs, cfg, progress):
     if cfg.iters:
         terms["final"] = {k: round(float(v.detach()), 5) for k, v in L.items()}
     terms["seconds"] = round(time.perf_counter() - t0, 3)
+    terms["ik_seconds"] = round(ik_seconds, 3)
     with torch.no_grad():
-        result = {k: (x0[k] + delta[k]).numpy() for k in x0}
+        result = {k: (x0[k] + interp @ control[k]).numpy() for k in x0}
     for k, v in fixed.items():
         result[k] = v.numpy()
     return result, terms
