@@ -21,6 +21,7 @@ DECOMPOSITION_VERSION = 1
 COACD_THRESHOLD = 0.05     # CoACD's concavity threshold (its default)
 _BOX_TOL = 0.01            # a solid within 1% of its box's volume is that box
 _CONVEX_TOL = 0.02         # ... within 2% of its hull's volume is convex
+MIN_THICKNESS = 0.002      # m: flat convex pieces (open sheets) are thickened to this
 
 
 @dataclass
@@ -93,7 +94,12 @@ def _solid_geoms(part, mesh, signed, R, t, is_box, progress, Rotation) -> list[S
 
 
 def _piece(part, vertices, R, t) -> SceneGeom:
-    return SceneGeom(part, "mesh", np.zeros(3), np.array([1.0, 0, 0, 0]), vertices=np.asarray(vertices) @ R.T + t)
+    v = np.asarray(vertices, np.float64)
+    centred = v - v.mean(0)
+    _, sv, axes = np.linalg.svd(centred, full_matrices=False)
+    if np.ptp(centred @ axes[-1]) < MIN_THICKNESS:   # a flat piece (an open sheet): give it thickness
+        v = np.concatenate([v + axes[-1] * MIN_THICKNESS / 2, v - axes[-1] * MIN_THICKNESS / 2])
+    return SceneGeom(part, "mesh", np.zeros(3), np.array([1.0, 0, 0, 0]), vertices=v @ R.T + t)
 
 
 def decompose(mesh, closed: bool = True, progress=None) -> list[np.ndarray]:

@@ -79,7 +79,11 @@ def simulate(model, params: dict, scene, relations=(), settings: Settings | None
     timings["scene"] = time.perf_counter() - t0
 
     t0 = time.perf_counter()
-    m = mujoco.MjModel.from_xml_string(model_xml(pb, geoms, s.model))
+    try:
+        m = mujoco.MjModel.from_xml_string(model_xml(pb, geoms, s.model))
+    except ValueError as exc:
+        raise InteractError(f"MuJoCo could not build the model of {model.name} in scene {scene.name} ({exc}); "
+                            "check the scene's meshes are not degenerate") from None
     d = mujoco.MjData(m)
     timings["compile"] = time.perf_counter() - t0
     run = _run(m, d, pb, geoms, s)

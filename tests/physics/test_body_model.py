@@ -6,7 +6,6 @@ import numpy as np
 import pytest
 import torch
 import trimesh
-from scipy.spatial.transform import Rotation
 
 from interact.body import BodyModel
 from interact.body.skeleton import SMPL_BODY_JOINTS

@@ -1,6 +1,7 @@
 """Scene solids become exact primitives where they are boxes, CoACD pieces where not (cached)."""
 
 import numpy as np
+import pytest
 import trimesh
 
 from interact.physics.scene_model import decompose, scene_geoms
@@ -33,3 +34,18 @@ def test_a_torus_is_decomposed_once_then_read_from_the_cache(monkeypatch):
     monkeypatch.setattr(coacd, "run_coacd", None)  # a second call must not decompose again
     again = decompose(ring)
     assert len(again) == len(pieces) and all(np.allclose(a, b) for a, b in zip(again, pieces))
+
+
+def test_an_open_flat_sheet_collides_as_a_thin_slab(scenes):
+    """A user mesh that is a single open square (zero thickness) still becomes a convex piece the
+    simulator accepts."""
+    import mujoco
+
+    from interact.physics.scene_model import MIN_THICKNESS, _piece
+
+    sheet = np.array([[0, 0, 0.5], [1, 0, 0.5], [1, 1, 0.5], [0, 1, 0.5]], float)
+    g = _piece("s.top", sheet, np.eye(3), np.zeros(3))
+    assert np.ptp(g.vertices[:, 2]) == pytest.approx(MIN_THICKNESS)
+    verts = " ".join(f"{x:g}" for x in g.vertices.ravel())
+    xml = f'<mujoco><asset><mesh name="p" vertex="{verts}"/></asset><worldbody><geom type="mesh" mesh="p"/></worldbody></mujoco>'
+    mujoco.MjModel.from_xml_string(xml)
