@@ -28,6 +28,7 @@ from interact.errors import InteractError
 DENSITY = 1010.0          # kg/m^3, whole human body (lungs included)
 VOXEL = 0.012             # m, voxel edge for the mass integration
 REFERENCE_MASS = 75.0     # kg, the body the torque table below describes
+LIMIT_SLACK = 0.035       # rad (2 degrees) past the optimiser's soft limits before a pose is reported beyond them
 # Peak isometric torques of an adult (N m, per axis), after Anderson et al. 2007 and the joint
 # strength tables used in OpenSim's full-body models, rounded.
 TORQUE_LIMITS = {
@@ -64,7 +65,8 @@ class PhysicsBody:
     root_quat: np.ndarray     # (4,) world orientation of the pelvis, w x y z
     mesh_volume: float        # m^3 of the closed rest mesh
     vertex_segment: np.ndarray  # (V,) segment index of each vertex
-    widened: list             # joint axes whose limit was widened to admit the pose (names)
+    widened: list             # hinge axes whose (Euler) limit was widened to admit the pose (names)
+    beyond: list              # joint axes the pose takes beyond the optimiser's own (axis-angle) limits
 
     @property
     def mass(self) -> float:
@@ -124,7 +126,7 @@ def build_body(model, params: dict, density: float = DENSITY) -> PhysicsBody:
     limits = joint_limits().double().numpy()
     body_mass = sum(v[0] for k, v in masses.items() if k != "volume")
 
-    segments, q0, widened = [], [], []
+    segments, q0, widened, beyond = [], [], [], []
     for s, name in enumerate(SMPL_BODY_JOINTS):
         ids = np.nonzero(vertex_segment == s)[0]
         if len(ids) < 4:
@@ -140,10 +142,13 @@ def build_body(model, params: dict, density: float = DENSITY) -> PhysicsBody:
         if s > 0:
             angles = Rotation.from_matrix(local[s]).as_euler("XYZ")
             lim = limits[s - 1].copy()
+            rotvec = Rotation.from_matrix(local[s]).as_rotvec()
             for a in range(3):
                 if not lim[a, 0] <= angles[a] <= lim[a, 1]:
                     widened.append(f"{name}_{'xyz'[a]}")
                     lim[a] = (min(lim[a, 0], angles[a] - 1e-3), max(lim[a, 1], angles[a] + 1e-3))
+                if not limits[s - 1, a, 0] - LIMIT_SLACK <= rotvec[a] <= limits[s - 1, a, 1] + LIMIT_SLACK:
+                    beyond.append(f"{name}_{'xyz'[a]}")
             q0.append(angles)
         segments.append(Segment(
             name=name, joint=s, parent=parent,
@@ -153,7 +158,8 @@ def build_body(model, params: dict, density: float = DENSITY) -> PhysicsBody:
     quat = Rotation.from_matrix(R[0]).as_quat()  # x y z w
     return PhysicsBody(segments=segments, q0=np.asarray(q0), root_pos=joints[0],
                        root_quat=np.array([quat[3], quat[0], quat[1], quat[2]]),
-                       mesh_volume=masses["volume"], vertex_segment=vertex_segment, widened=widened)
+                       mesh_volume=masses["volume"], vertex_segment=vertex_segment, widened=widened,
+                       beyond=beyond)
 
 
 def _mass_properties(v_rest: np.ndarray, faces: np.ndarray, vertex_segment: np.ndarray, density: float) -> dict:

@@ -247,7 +247,7 @@ def _report(pb: PhysicsBody, model, geoms, run, joints, depth, relations, s: Set
         torques=torques, strained_joints=strained,
         model=dict(segments=len(pb.segments), dofs=int(m.nv), scene_geoms=len(geoms),
                    hull_vertices=int(sum(len(sg.hull) for sg in pb.segments)), density_kg_m3=s.density,
-                   mesh_volume_m3=round(pb.mesh_volume, 5), widened_limits=pb.widened),
+                   mesh_volume_m3=round(pb.mesh_volume, 5), widened_limits=pb.widened, beyond_limits=pb.beyond),
         settings=asdict(s),
     )
 
@@ -256,9 +256,9 @@ def _warnings(scene, pb: PhysicsBody) -> list[str]:
     out = []
     if scene.prox_grid is not None:
         out.append(f"scene {scene.name} is a PROX SDF without meshes: only its floor and mesh objects collide")
-    if pb.widened:
-        out.append("the pose is beyond the optimiser's joint limits at " + ", ".join(pb.widened)
-                   + "; those limits were widened to admit it")
+    if pb.beyond:
+        out.append("the pose is beyond the optimiser's joint limits at " + ", ".join(pb.beyond)
+                   + "; the simulator's limits were widened to admit it")
     return out
 
 

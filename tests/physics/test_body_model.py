@@ -101,7 +101,7 @@ def test_pose_outside_the_limits_widens_them(body):
     pose = np.zeros((1, 63), np.float32)
     pose[0, 3 * 3] = np.radians(170)           # left knee (body joint 4) beyond its 155 degrees
     pb = build_body(body, dict(body_pose=pose))
-    assert "left_knee_x" in pb.widened
+    assert "left_knee_x" in pb.widened and pb.beyond == ["left_knee_x"]
     knee = pb.segments[4]
     assert knee.limits[0, 1] >= np.radians(170) > knee.limits[0, 0]
 
