@@ -24,6 +24,7 @@ from interact.viz.overlays import (BACKGROUND, BODY_RGB, BONE_RGB, CONTACT_RGB, 
                                    HEAT_SCALE, JOINT_RGB, PALETTE, PART_RGB, SCENE_RGB, colour_name, direction,
                                    flat_mesh, floor_patch, frame_points, heat_colours, joint_balls, skeleton,
                                    wireframe)
+from interact.viz.cutaway import eye_of, occluding_faces
 from interact.viz.scores import CONTACT_RADIUS, candidate_scores, format_scores, format_title
 
 
@@ -113,10 +114,15 @@ class Viewer:
         hi = np.maximum(data.scene.bounds[1], best_v.max(0)) + 1.0
         self._scene_geoms, self._scene_wires, self._part_base, self._part_vf = {}, {}, {}, {}
         k = 0
+        drop = self._cut_away(verts)
         for obj in data.scene.objects:
             for name, mesh in obj.parts.items():
                 if obj.name in self._hidden_walls:
                     continue
+                if name in drop:
+                    if drop[name].all():
+                        continue
+                    mesh = mesh.submesh([np.nonzero(~drop[name])[0]], append=True)
                 v, f = np.asarray(mesh.vertices, np.float64), np.asarray(mesh.faces)
                 if obj.type == "floor":
                     v, f = floor_patch(mesh, lo, hi)
@@ -132,6 +138,24 @@ class Viewer:
         self.bones = o3d.geometry.LineSet()
         self.balls = o3d.geometry.TriangleMesh()
 
+    def _cut_away(self, verts: np.ndarray) -> dict[str, np.ndarray]:
+        """Part name -> faces to leave out: in a walk-in room (a room mesh), every face between the
+        first camera and the body, found by rays (`cutaway.occluding_faces`); the parts the
+        prompt touches stay."""
+        rooms = [o for o in self.data.scene.objects if getattr(o, "walk_in", False)]
+        if not rooms:
+            return {}
+        keep = set(self.data.requested_parts)
+        parts = [(name, mesh) for o in rooms for name, mesh in o.parts.items() if name not in keep]
+        eye = eye_of(frame_points(verts, self._view_dir, self.width / self.height))
+        points = verts[self.data.body.even_subset(300)]
+        masks = occluding_faces([m for _, m in parts], eye, points)
+        drop = {name: m for (name, _), m in zip(parts, masks) if m.any()}
+        if drop:
+            self._say(f"room: {sum(int(m.sum()) for m in drop.values())} faces between the camera and the body are "
+                      "not drawn (cut for the first view; r returns to it)")
+        return drop
+
     def _choose_view(self, verts: np.ndarray, joints: np.ndarray) -> tuple[float, float]:
         """A three-quarter view of the body's front whose line of sight no object blocks; walls in
         the way are hidden instead."""
@@ -140,8 +164,8 @@ class Viewer:
         front = body_azimuth(joints)
         centre = verts.mean(0)
         scene = self.data.scene
-        solid = [o for o in scene.objects if o.type not in ("wall", "floor")]
-        walls = [o for o in scene.objects if o.type == "wall"]
+        solid = [o for o in scene.objects if o.type not in ("wall", "floor") and not getattr(o, "walk_in", False)]
+        walls = [o for o in scene.objects if o.type == "wall"]   # a walk-in room is cut away instead
         choice = None
         for da, el in ((35, 20), (-35, 20), (0, 15), (90, 15), (-90, 15), (145, 25), (-145, 25), (180, 15), (0, 70)):
             back = direction(front + da, el)
