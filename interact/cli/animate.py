@@ -24,6 +24,7 @@ def register(sub) -> None:
     p.add_argument("--iters", type=int, help="trajectory optimisation iterations (default 60)")
     p.add_argument("--overwrite", action="store_true", help="replace OUT if it exists")
     p.add_argument("--no-preview", action="store_true", help="skip preview.gif")
+    p.add_argument("--preview-frames", type=int, default=45, help="frames in preview.gif (default 45)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=run)
 
@@ -45,7 +46,7 @@ def run(args: argparse.Namespace) -> int:
         motion.write(tmp)
         if not args.no_preview:
             t0 = time.perf_counter()
-            preview_gif(motion, tmp / "preview.gif")
+            preview_gif(motion, tmp / "preview.gif", max_frames=max(2, args.preview_frames))
             motion.timings["preview"] = time.perf_counter() - t0
             motion.write_report(tmp)
     print(motion.summary())
@@ -53,7 +54,7 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
-def preview_gif(motion, path: Path, size=(360, 300), max_frames: int = 60, views: int = 2) -> Path:
+def preview_gif(motion, path: Path, size=(360, 300), max_frames: int = 45, views: int = 2) -> Path:
     """An animated GIF of the motion in its scene (the renderer of preview.png): a fixed camera
     framed on the whole motion, from the front of its overall direction and from the side."""
     import tempfile

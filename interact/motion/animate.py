@@ -240,6 +240,10 @@ def step_report(motion: Motion, planner, seg) -> dict:
             obj = motion.scene.object(seg.info["goal_object"])
             tw = metrics.toward(pel, obj.mesh().centroid[:2])
             checks.append({"text": f"toward {obj.name}", "value": tw, "holds": tw["holds"]})
+        if seg.verb == "climb":
+            z = motion.joints[seg.start:seg.end, 0, 2]
+            checks.append({"text": "climbs (the pelvis rises by 0.3 m or more)", "value": round(float(z[-1] - z[0]), 3),
+                           "holds": bool(z[-1] - z[0] > 0.3)})
         rep["gait"] = {k: seg.info[k] for k in ("cadence_steps_per_min", "speed_m_s", "step_length_m") if k in seg.info}
     rep["checks"] = checks
     rep["holds"] = all(c["holds"] for c in checks)

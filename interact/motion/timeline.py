@@ -351,11 +351,52 @@ class Planner:
             if np.linalg.norm(xy[f] - jb[J[ankle], :2]) > 0.12:
                 planted[f] = False
         seconds = float(step.entry.get("seconds", 1.5))
-        start, end = self.tl.transition(cur, target.params, seconds, planted, pin_end=6.0)
+        vias = self._vias(cur, target.params)
+        start = self.tl.n
+        if vias:          # lying <-> upright: by sitting up and pulling the feet in (a squat)
+            seconds = max(seconds, 2.4)
+            prev = cur
+            for v in vias:
+                self.tl.transition(prev, v, seconds / (len(vias) + 1), self.tl.last_feet()[0] & self.tl.grounded(v)
+                                   & self.tl.grounded(prev), pin_end=1.0)
+                prev = v
+            planted = self.tl.last_feet()[0] & self.tl.grounded(target.params)
+            cur = prev
+            seconds = seconds / (len(vias) + 1)
+        _, end = self.tl.transition(cur, target.params, seconds, planted, pin_end=6.0)
         h0, h1 = self.tl.hold(target, 0.3, pin=6.0)
         self.tl.segments.append(Segment(i, step.verb, "state", start, h1, label or step.text,
                                         keys=[(end - 1, None, target)], info={"prompt": target.label}))
         self.state = target
+
+    def _vias(self, a: dict, b: dict) -> list[dict]:
+        """Poses between a lying and an upright state: sitting on the floor, then squatting on the
+        upright state's feet (reversed when lying down). Empty for other pairs."""
+        from interact.body.prior import seed_pose
+
+        lying_a, lying_b = (self._lying(a), self._lying(b))
+        if lying_a == lying_b or not (self._upright(a) or self._upright(b)):
+            return []
+        lie, up = (a, b) if lying_a else (b, a)
+        h = heading(self.k.joints(up))
+        ju, jl = self.k.joints(up), self.k.joints(lie)
+        out = []
+        for name, anchor_xy in (("sitting_floor", jl[0, :2]), ("squatting", 0.5 * (ju[J["left_ankle"], :2] + ju[J["right_ankle"], :2]))):
+            p = {k: v.copy() for k, v in up.items()}
+            p["global_orient"] = gait.upright_orient(np.array([h]))[0]
+            p["body_pose"][:63] = seed_pose(name).numpy()
+            j = self.k.joints(p)
+            ref = j[0, :2] if name == "sitting_floor" else 0.5 * (j[J["left_ankle"], :2] + j[J["right_ankle"], :2])
+            p["transl"][:2] += anchor_xy - ref
+            _, v = self.k.forward(p, vertices=True)
+            p["transl"][2] += self.fm.height_at(v[:, :2]).max() - v[:, 2].min() + 0.003
+            out.append(p)
+        return out if lying_a else out[::-1]
+
+    def _lying(self, params: dict) -> bool:
+        j = self.k.joints(params)
+        up = j[J["neck"]] - j[J["pelvis"]]
+        return abs(up[2]) < 0.5 * np.linalg.norm(up)
 
     def cycle(self, i: int, step) -> None:
         cur = self.tl.last()

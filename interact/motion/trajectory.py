@@ -40,6 +40,21 @@ class TrajectoryConfig:
     limits: float = 5.0
     ik_iters: int = 80
     knot: int = 3
+    ease: int = 6
+
+
+HARD_PIN = 4.0   # frames pinned at least this much are key states: not changed at all
+
+
+def _free_mask(hard: np.ndarray, ease: int) -> np.ndarray:
+    """(T,) 0 on hard frames, rising smoothly to 1 within `ease` frames of them."""
+    T = len(hard)
+    if not hard.any():
+        return np.ones(T)
+    idx = np.where(hard)[0]
+    d = np.abs(np.arange(T)[:, None] - idx[None]).min(1) / max(ease, 1)
+    d = np.clip(d, 0, 1)
+    return d * d * (3 - 2 * d)
 
 
 def _hat_basis(T: int, knots: np.ndarray) -> np.ndarray:
@@ -163,6 +178,8 @@ def _optimise(body, scene, arrays, pairs, cfg, progress):
     # no frame can jitter on its own
     knots = np.unique(np.concatenate([np.arange(0, T, cfg.knot), [T - 1]]))
     interp = torch.as_tensor(_hat_basis(T, knots), **f32)              # (T, K)
+    # key states stay exactly as the pose optimiser left them (their checks hold), easing in
+    interp = interp * torch.as_tensor(_free_mask(arrays["pin"] >= HARD_PIN, cfg.ease), **f32)[:, None]
     control = {k: torch.zeros(len(knots), v.shape[1], requires_grad=True) for k, v in x0.items()}
     delta = {k: interp @ c for k, c in control.items()}
     # Adam steps every parameter by about its learning rate: small ones for the root keep frames

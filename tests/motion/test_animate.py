@@ -1,0 +1,90 @@
+"""`interact animate` end to end: the seed's prompts and built-in scene motions, checked on their frames."""
+
+import json
+
+import numpy as np
+import pytest
+
+from interact.cli import main
+from interact.motion.animate import MAX_PENETRATION, animate
+
+
+@pytest.fixture(scope="module")
+def bench_motion():
+    return animate("walks to the bench and sits down", "bench", seed=0, config="fast", iters=40)
+
+
+def test_walk_to_the_bench_and_sit(bench_motion):
+    m = bench_motion
+    walk, sit = m.step_reports
+    assert walk["holds"] and sit["holds"], m.summary()
+    # the last frame of "sits down" passes the optimiser's own checks (contacts, non-collision)
+    on_frame = sit["key_state"]["on_frame"]
+    assert on_frame["passed"] == on_frame["total"] >= 2
+    assert any(r["object_part"] == "bench.seat" and r["holds"] for r in on_frame["relations"])
+    toward = next(c for c in walk["checks"] if c["text"].startswith("toward"))
+    assert toward["value"]["end_distance_m"] < toward["value"]["start_distance_m"]
+    assert m.metrics["penetration_max_m"] <= MAX_PENETRATION
+    assert m.metrics["planted_skating_cm_s"] < 2.0
+    cadence = walk["gait"]["cadence_steps_per_min"]
+    assert 70 < cadence < 140                     # a walk, from the leg length (humans: about 100-120)
+
+
+def test_motion_files_read_back(bench_motion, tmp_path):
+    import pygltflib
+
+    from interact.motion.amass import read_npz
+    from interact.motion.export_bvh import read_bvh
+
+    bench_motion.save(tmp_path / "m")
+    back = read_npz(tmp_path / "m" / "motion.npz")
+    assert back["params"]["body_pose"].shape == (bench_motion.num_frames, 63)
+    z = np.load(tmp_path / "m" / "motion.npz")
+    assert z["poses"].shape[1] == 156 and float(z["mocap_framerate"]) == 30.0
+    bvh = read_bvh(tmp_path / "m" / "motion.bvh")
+    order = [bvh["names"].index(n) for n in bench_motion.body.joint_names]
+    np.testing.assert_allclose(bvh["positions"][:, order], bench_motion.joints, atol=3e-4)
+    gltf = pygltflib.GLTF2().load(str(tmp_path / "m" / "motion.glb"))
+    assert gltf.animations[0].samplers and gltf.skins[0].joints
+    report = json.loads((tmp_path / "m" / "report.json").read_text())
+    assert report["frames"] == bench_motion.num_frames and len(report["steps"]) == 2
+
+
+def test_cli_jumping_jacks_count_and_files(tmp_path):
+    out = tmp_path / "jj"
+    rc = main(["animate", "--text", "a person does four jumping jacks", "--scene", "empty_room", "--out", str(out),
+               "--iters", "20", "--config", "fast", "--preview-frames", "6", "--quiet"])
+    assert rc == 0
+    names = {p.name for p in out.iterdir()}
+    assert {"motion.npz", "motion.bvh", "motion.glb", "preview.gif", "report.json"} <= names
+    report = json.loads((out / "report.json").read_text())
+    (step,) = report["steps"]
+    peaks = next(c for c in step["checks"] if "above the head" in c["text"])
+    assert peaks["value"] == 4 and peaks["holds"]
+    from PIL import Image
+
+    assert Image.open(out / "preview.gif").n_frames == 6
+    # an existing folder is never replaced without --overwrite
+    assert main(["animate", "--text", "waves", "--scene", "empty_room", "--out", str(out)]) == 2
+
+
+def test_bad_input_is_one_line(tmp_path, capsys):
+    assert main(["animate", "--text", " ", "--scene", "empty_room", "--out", str(tmp_path / "a")]) == 2
+    assert main(["animate", "--text", "walks", "--scene", "no_such_scene", "--out", str(tmp_path / "b")]) == 2
+    assert main(["animate", "--text", "a green idea", "--scene", "empty_room", "--out", str(tmp_path / "c")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 3 and all(line.startswith("interact: error:") for line in err)
+    assert not any((tmp_path / n).exists() for n in "abc")
+
+
+def test_rise_walk_a_clockwise_circle_and_lie_down():
+    m = animate("the person rises from a laying position and walks in a clockwise circle, and then lays back down "
+                "the ground", "empty_room", config="fast", iters=30)
+    rise, walk, lie = m.step_reports
+    assert all(s["holds"] for s in (rise, walk, lie)), m.summary()
+    circle = next(c for c in walk["checks"] if "circle" in c["text"])["value"]
+    assert 1.0 <= circle["radius_m"] <= 3.0 and circle["clockwise"] and circle["swept_deg"] <= -300
+    from interact.motion.metrics import lying
+
+    assert lying(m.joints[0]) and lying(m.joints[-1]) and not lying(m.joints[len(m.joints) // 2])
+    assert m.metrics["penetration_max_m"] <= MAX_PENETRATION
