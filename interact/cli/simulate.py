@@ -79,6 +79,10 @@ def summary(r: dict) -> str:
     lines = [f"verdict    {verdict}: root moved {100 * r['root_displacement_m']:.1f} cm, turned "
              f"{r['root_rotation_deg']:.1f} deg; pelvis dropped {100 * r['pelvis_drop_m']:.1f} cm, head "
              f"{100 * r['head_drop_m']:.1f} cm; body {r['mass_kg']:.1f} kg"]
+    if r.get("support_margin_m") is not None:
+        m = r["support_margin_m"]
+        lines.append(f"balance    centre of mass {100 * abs(m):.1f} cm {'inside' if m >= 0 else 'OUTSIDE'} the support "
+                     "at the start")
     for c in r["contacts"]:
         lines.append(f"  {c['body_part']} {c['kind']} {c['object_part']}: {c['vertical_n']:.0f} N up "
                      f"({100 * c['weight_share']:.0f}% of the weight)")

@@ -98,9 +98,33 @@ def simulate(model, params: dict, scene, relations=(), settings: Settings | None
     timings["measure"] = time.perf_counter() - t0
 
     report = _report(pb, model, geoms, run, joints, depth, relations, s, m)
+    margin = support_margin(run["com0"], vertices[0], scene.sdf(vertices[0]))
+    report["support_margin_m"] = None if margin is None else round(margin, 4)
     report["warnings"] = _warnings(scene, pb)
     report["timings"] = {k: round(v, 3) for k, v in timings.items()}
     return Simulation(report=report, frames=frames, times=run["times"], vertices=vertices, joints=joints)
+
+
+def support_margin(com: np.ndarray, vertices: np.ndarray, sdf: np.ndarray, touch: float = 0.01) -> float | None:
+    """How far (m) the centre of mass lies inside (+) or outside (-) the support polygon: the
+    horizontal convex hull of the vertices within `touch` of the scene and below the centre of
+    mass. None with fewer than three such vertices."""
+    from scipy.spatial import ConvexHull, QhullError
+
+    pts = vertices[(sdf < touch) & (vertices[:, 2] < com[2])][:, :2]
+    if len(pts) < 3:
+        return None
+    try:
+        hull = ConvexHull(pts)
+    except QhullError:       # collinear: a knife-edge support
+        return None
+    inside = -(hull.equations[:, :2] @ com[:2] + hull.equations[:, 2]).max()
+    if inside >= 0:
+        return float(inside)
+    poly = pts[hull.vertices]     # outside: the distance to the nearest edge
+    a, b = poly, np.roll(poly, -1, 0)
+    t = np.clip(((com[:2] - a) * (b - a)).sum(1) / np.maximum(((b - a) ** 2).sum(1), 1e-12), 0, 1)
+    return -float(np.linalg.norm(a + t[:, None] * (b - a) - com[:2], axis=1).min())
 
 
 def _depths(scene, vertices: np.ndarray, subset: np.ndarray) -> np.ndarray:
@@ -126,6 +150,7 @@ def _run(m, d, pb: PhysicsBody, geoms, s: Settings) -> dict:
     d.qpos[qadr] = pb.q0
     d.ctrl[aid] = pb.q0
     mujoco.mj_forward(m, d)
+    com0 = (m.body_mass[:, None] * d.xipos).sum(0) / m.body_mass.sum()
     dt = m.opt.timestep
     per_frame = max(1, int(round(1.0 / (s.fps * dt))))
     n_frames = int(round(s.duration / (per_frame * dt)))
@@ -169,7 +194,7 @@ def _run(m, d, pb: PhysicsBody, geoms, s: Settings) -> dict:
     return dict(qpos=np.asarray(qpos), times=np.arange(n_frames + 1) * per_frame * dt,
                 pair_force={k: v / n_window for k, v in pair_force.items()},
                 torque_mean=torque_sum / n_window, torque_peak=torque_peak, aid=aid, qadr=qadr,
-                peak_contact=max(peak_contact, 0.0), seconds=time.perf_counter() - t0)
+                peak_contact=max(peak_contact, 0.0), com0=com0, seconds=time.perf_counter() - t0)
 
 
 def _frames(model, params: dict, qpos: np.ndarray, qadr: np.ndarray) -> dict:

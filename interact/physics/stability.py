@@ -100,7 +100,7 @@ def rerank(result, settings: Settings | None = None, progress=None) -> dict:
 
 
 COMPACT = ("stable", "fell", "moved", "root_displacement_m", "root_rotation_deg", "pelvis_drop_m", "head_drop_m",
-           "support_share", "loads", "peak_penetration_m", "strained_joints", "timings")
+           "support_share", "support_margin_m", "loads", "peak_penetration_m", "strained_joints", "timings")
 
 
 def evaluate_physics(result, rerank_first: bool = False, settings: Settings | None = None) -> dict:

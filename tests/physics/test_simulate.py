@@ -44,6 +44,17 @@ def test_lying_on_the_bed_is_stable_on_the_mattress(runs):
 def test_standing_upright_is_stable_on_the_feet(runs):
     r = runs["standing"].report
     assert r["stable"] and r["contacts"][0]["weight_share"] > 0.9
+    assert 0.01 < r["support_margin_m"] < 0.15      # the mass centre inside the feet's support
+
+
+def test_support_margin_is_signed_distance_to_the_support_polygon():
+    from interact.physics.simulate import support_margin
+
+    square = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 2.0]], float)
+    sdf = np.array([0, 0, 0, 0, 1.0])             # the top point touches nothing
+    assert support_margin(np.array([0.5, 0.2, 1.0]), square, sdf) == pytest.approx(0.2)
+    assert support_margin(np.array([1.3, 0.5, 1.0]), square, sdf) == pytest.approx(-0.3)
+    assert support_margin(np.array([0.5, 0.5, 1.0]), square[:2], sdf[:2]) is None
 
 
 def test_standing_30_degrees_off_balance_falls(runs):
@@ -51,6 +62,7 @@ def test_standing_30_degrees_off_balance_falls(runs):
     r = sim.report
     assert r["fell"] and r["moved"] and not r["stable"]
     assert r["head_drop_m"] > 0.5                      # it went down, not just sideways
+    assert r["support_margin_m"] < 0                  # its mass centre was beyond its toes
     assert sim.joints[-1, 0, 1] < sim.joints[0, 0, 1] - 0.3   # forward (-Y), the way it leant
 
 
