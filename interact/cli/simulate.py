@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 
 OUTPUTS = ("simulation.json", "simulation.npz", "simulation.png", "simulation.gif")
-STRIP_TIMES = (0.0, 0.5, 1.0, 1.5, 2.0)
+STRIP_FRAMES = 5     # columns of the picture strip, evenly over the run
 
 
 def register(sub) -> None:
@@ -39,8 +39,8 @@ def run(args: argparse.Namespace) -> int:
     from interact.physics.simulate import Settings, simulate
     from interact.result import read_result
 
-    if not 0.1 <= args.duration <= 30:
-        raise InteractError(f"--duration {args.duration:g} is out of range; give 0.1 to 30 seconds")
+    if not 0.5 <= args.duration <= 30:
+        raise InteractError(f"--duration {args.duration:g} is out of range; give 0.5 to 30 seconds")
     t0 = time.perf_counter()
     result = read_result(args.path, scene=args.scene, body=args.body)
     out = Path(args.out) if args.out else result.folder
@@ -122,13 +122,13 @@ def _atomic_write(path: Path, data: bytes) -> None:
 
 
 def draw(sim, scene, body, out: Path, size=(300, 280)) -> None:
-    """simulation.png (frames at 0, 0.5, ..., 2 s in columns; a front and a side view in rows,
+    """simulation.png (five frames evenly over the run in columns; a front and a side view in rows,
     labelled) and simulation.gif (the whole run, both views), cameras framed on every frame."""
     from PIL import Image, ImageDraw
 
     frames = _render_frames(sim, scene, body, size, step=2)
     times = sim.times[::2]
-    picks = [int(np.argmin(np.abs(times - t))) for t in STRIP_TIMES if t <= sim.times[-1] + 1e-6]
+    picks = [int(np.argmin(np.abs(times - t))) for t in np.linspace(0.0, sim.times[-1], STRIP_FRAMES)]
     r = sim.report
     verdict = "stable" if r["stable"] else ("fell" if r["fell"] else "moved")
     w, h = frames[0].size
