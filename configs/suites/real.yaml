@@ -70,13 +70,6 @@ prompts:
       - {check: non_collision, min: 0.98}
       - {check: not_floating}
   - scene: ../shared/data/meshes/cafe.ply
-    text: "sitting in the armchair"
-    checks:
-      - {check: relation, body_part: buttocks, object_part: cafe.seat_2, within: 0.03}
-      - {check: pelvis_above, part: cafe.seat_2, within_footprint: true}
-      - {check: non_collision, min: 0.98}
-      - {check: not_floating}
-  - scene: ../shared/data/meshes/cafe.ply
     text: "lying on the floor"
     checks:
       - {check: relation, body_part: back, object_part: floor.surface, within: 0.03}

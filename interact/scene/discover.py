@@ -30,6 +30,7 @@ HORIZONTAL = 0.975     # |n_z| of a support triangle (about 13 degrees)
 VERTICAL = 0.2         # |n_z| below this: a wall-like triangle
 HEAD_ROOM = 1.6        # metres above a floor or step
 MIN_AREA = 0.04        # m^2: smallest support surface
+REACH_UP = 1.0         # metres above a surface in which an odd count of surfaces means it is covered
 
 # class -> words a prompt may use for it (the first is the part's name)
 NOUNS = {
@@ -209,12 +210,15 @@ def _support_patches(mesh, normals) -> list[Patch]:
     scene = _raycaster(mesh)
     rays = np.concatenate([pts + [0.0, 0.0, 0.004], np.tile([0.0, 0.0, 1.0], (len(pts), 1))], 1).astype(np.float32)
     up = np.empty(len(pts), np.float32)
-    crossings = np.empty(len(pts), np.int64)
-    for a in range(0, len(pts), 2_000_000):
-        r = o3d.core.Tensor(rays[a:a + 2_000_000])
-        up[a:a + 2_000_000] = scene.cast_rays(r)["t_hit"].numpy()
-        crossings[a:a + 2_000_000] = scene.count_intersections(r).numpy()
-    # free above, and not inside a closed piece resting on it (an odd number of surfaces above)
+    crossings = np.zeros(len(pts), np.int64)
+    for a in range(0, len(pts), 1_000_000):
+        r = o3d.core.Tensor(rays[a:a + 1_000_000])
+        up[a:a + 1_000_000] = scene.cast_rays(r)["t_hit"].numpy()
+        hits = scene.list_intersections(r)
+        near = hits["t_hit"].numpy() < REACH_UP
+        crossings[a:a + 1_000_000] = np.bincount(hits["ray_ids"].numpy()[near].astype(np.int64),
+                                                 minlength=len(r))
+    # free above, and not inside a closed piece resting on it (an odd number of surfaces within reach)
     free = (up >= 0.2) & (crossings % 2 == 0)
     pts, fidx, up = pts[free], fidx[free], np.minimum(up[free], 10.0)
     if len(pts) == 0:
@@ -272,11 +276,11 @@ def _classify(patches: list[Patch], floor_z: float) -> None:
             p.cls = ""
         elif h < 0.25:
             p.cls = "step" if width >= 0.2 and p.clearance >= HEAD_ROOM else ""
-        elif h <= 0.65 and width >= 0.25:
-            if p.clearance < 0.5:            # no room to sit up: a shelf
-                p.cls = ""
-            elif 1.8 <= length <= 2.5 and width >= 0.85:
+        elif h <= 0.65 and width >= 0.3:
+            if 1.8 <= length <= 2.5 and width >= 0.85 and p.clearance >= 0.4:
                 p.cls = "bed"
+            elif p.clearance < 0.7:          # no room to sit up: a shelf
+                p.cls = ""
             elif length >= 1.2 and width >= 0.4:
                 p.cls = "sofa"
             elif length >= 1.0:
@@ -321,12 +325,15 @@ def _backrest(mesh, normals, p: Patch, taken) -> tuple[np.ndarray | None, dict, 
     vert = (np.abs(normals[:, 2]) < 0.5) & ~taken
     band = (dz > 0.08) & (dz < 0.9)
     best, best_area, best_d = None, 0.0, None
-    for ax in (0, 1):
+    low = (dz > 0.08) & (dz < 0.4)
+    for ax in ((1,) if p.half[0] > 1.5 * p.half[1] else (0, 1)):    # a long seat's back is along a long side
         for sgn in (1.0, -1.0):
             other = 1 - ax
             behind = (sgn * local[:, ax] >= p.half[ax] - 0.12) & (sgn * local[:, ax] <= p.half[ax] + 0.15)
             along = np.abs(local[:, other]) <= p.half[other] + 0.05
             sel = vert & band & behind & along
+            if area[sel & low].sum() < 0.01:      # a backrest rises from the seat, not high above it
+                continue
             a = float(area[sel].sum())
             if a > best_area:
                 best, best_area, best_d = sel, a, sgn * p.axes[ax]

@@ -88,9 +88,19 @@ def render_views(
     if cut is None:
         frames = _render(geoms, bbox, views, width, height)
     else:
+        import trimesh
+
         frames = []
+        # big triangles (a wall in two) are split first, so a face is cut where it blocks the view
+        fine = []
+        for mesh, rgb in items:
+            if cut.get("focus") is not None and mesh.area > 1.0:
+                v, f = trimesh.remesh.subdivide_to_size(mesh.vertices, mesh.faces, max_edge=0.3, max_iter=12)
+                mesh = trimesh.Trimesh(v, f, process=False)
+            fine.append((mesh, rgb))
+        items = fine
         for view in views:
-            extrinsic = camera_pose(view, bbox if up == "z" else bbox, width, height)
+            extrinsic = camera_pose(view, bbox, width, height)
             eye = -extrinsic[:3, :3].T @ extrinsic[:3, 3]
             kept = [(mesh.submesh([keep], append=True), rgb) if not keep.all() else (mesh, rgb)
                     for mesh, rgb in items
@@ -124,7 +134,8 @@ def cutaway(mesh, eye, focus=None, room=None, floor=None) -> np.ndarray:
         t = (c - eye) @ v / max(v @ v, 1e-12)
         perp = np.linalg.norm(c - eye - t[:, None] * v, axis=1)
         inside = np.all((c >= lo - 0.05) & (c <= hi + 0.05), axis=1)
-        keep &= ~((t > 0) & (t < 1) & (perp < radius * t + 0.05) & ~inside)
+        ground = c[:, 2] < (float(floor) if floor is not None else lo[2]) + 0.05   # the floor hides nothing
+        keep &= ~((t > 0) & (t < 1) & (perp < radius * t + 0.05) & ~inside & ~ground)
     elif room is not None:
         lo, hi = np.asarray(room, float)
         mid, half = (lo + hi) / 2, (hi - lo) / 2
