@@ -2,9 +2,10 @@
 
 Each object part becomes exact primitives where it has them, convex pieces where it does not:
 the floor a plane, walls and box solids boxes (axis-aligned in the object frame, or oriented),
-convex solids their hull, and anything else (a wheel, a boat's hull, a user mesh) a convex
-decomposition by CoACD, cached on disk by content hash beside the SDF grids
-(`$INTERACT_CACHE_DIR/convex`).
+convex solids their hull, other closed solids (a wheel, a boat's hull, a closed user mesh) a
+convex decomposition by CoACD, cached on disk by content hash beside the SDF grids
+(`$INTERACT_CACHE_DIR/convex`), and open meshes (triangle soups, room shells) a thin slab per
+triangle near the body.
 """
 
 from __future__ import annotations
@@ -62,7 +63,10 @@ def scene_geoms(scene, region: np.ndarray | None = None, progress=None) -> list[
                 lo, hi = _world_bounds(mesh.vertices, R, t)
                 if region is not None and (np.any(lo > region[1]) or np.any(hi < region[0])):
                     continue
-                out.extend(_solid_geoms(part, mesh, solid.signed, R, t, o.analytic == "box", progress, Rotation))
+                if not mesh.is_watertight and o.analytic != "box":   # an open surface or a room shell
+                    out.extend(_sheet_geoms(part, mesh, R, t, region))
+                    continue
+                out.extend(_solid_geoms(part, mesh, R, t, o.analytic == "box", progress, Rotation))
     return out
 
 
@@ -76,7 +80,7 @@ def _quat(Rm, Rotation) -> np.ndarray:
     return np.array([w, x, y, z])
 
 
-def _solid_geoms(part, mesh, signed, R, t, is_box, progress, Rotation) -> list[SceneGeom]:
+def _solid_geoms(part, mesh, R, t, is_box, progress, Rotation) -> list[SceneGeom]:
     volume = abs(mesh.volume) if mesh.is_watertight else 0.0
     lo, hi = mesh.bounds
     if is_box or (volume > 0 and abs(np.prod(hi - lo) - volume) < _BOX_TOL * volume):
@@ -90,7 +94,21 @@ def _solid_geoms(part, mesh, signed, R, t, is_box, progress, Rotation) -> list[S
         hull = mesh.convex_hull
         if abs(hull.volume - volume) < _CONVEX_TOL * hull.volume:
             return [_piece(part, np.asarray(hull.vertices), R, t)]
-    return [_piece(part, p, R, t) for p in decompose(mesh, signed, progress)]
+    return [_piece(part, p, R, t) for p in decompose(mesh, progress)]
+
+
+def _sheet_geoms(part, mesh, R, t, region) -> list[SceneGeom]:
+    """An open mesh (a triangle soup, a room's shell) as one thin convex slab per triangle that
+    reaches into `region`: it has no inside to decompose, and a voxel remesh would thicken it."""
+    tri = np.asarray(mesh.triangles) @ R.T + t                     # (F, 3, 3) world
+    if region is not None:
+        tri = tri[((tri.min(1) <= region[1]) & (tri.max(1) >= region[0])).all(1)]   # boxes overlap
+    n = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+    area = np.linalg.norm(n, axis=1)
+    tri, n = tri[area > 1e-10], n[area > 1e-10] / area[area > 1e-10, None]
+    half = n[:, None] * MIN_THICKNESS / 2
+    slabs = np.concatenate([tri + half, tri - half], 1)               # (F, 6, 3)
+    return [SceneGeom(part, "mesh", np.zeros(3), np.array([1.0, 0, 0, 0]), vertices=v) for v in slabs]
 
 
 def _piece(part, vertices, R, t) -> SceneGeom:
@@ -102,9 +120,9 @@ def _piece(part, vertices, R, t) -> SceneGeom:
     return SceneGeom(part, "mesh", np.zeros(3), np.array([1.0, 0, 0, 0]), vertices=v @ R.T + t)
 
 
-def decompose(mesh, closed: bool = True, progress=None) -> list[np.ndarray]:
-    """Convex pieces (vertex arrays) of a mesh by CoACD, cached by the mesh's content."""
-    h = hashlib.sha256(f"coacd-v{DECOMPOSITION_VERSION}-{COACD_THRESHOLD}-{closed}".encode())
+def decompose(mesh, progress=None) -> list[np.ndarray]:
+    """Convex pieces (vertex arrays) of a closed mesh by CoACD, cached by the mesh's content."""
+    h = hashlib.sha256(f"coacd-v{DECOMPOSITION_VERSION}-{COACD_THRESHOLD}".encode())
     h.update(np.round(np.asarray(mesh.vertices, np.float64) * 1e6).astype(np.int64).tobytes())
     h.update(np.asarray(mesh.faces, np.int64).tobytes())
     path = convex_cache_dir() / f"{h.hexdigest()[:32]}.npz"
@@ -117,7 +135,7 @@ def decompose(mesh, closed: bool = True, progress=None) -> list[np.ndarray]:
         progress(f"convex decomposition of a {len(mesh.faces)}-face solid (once; cached)")
     coacd.set_log_level("error")
     pieces = coacd.run_coacd(coacd.Mesh(np.asarray(mesh.vertices, np.float64), np.asarray(mesh.faces, np.int64)),
-                             threshold=COACD_THRESHOLD, preprocess_mode="off" if closed else "auto", seed=0)
+                             threshold=COACD_THRESHOLD, preprocess_mode="off", seed=0)
     out = [np.asarray(v, np.float64) for v, _ in pieces if len(v) >= 4]
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".npz")

@@ -49,3 +49,27 @@ def test_an_open_flat_sheet_collides_as_a_thin_slab(scenes):
     verts = " ".join(f"{x:g}" for x in g.vertices.ravel())
     xml = f'<mujoco><asset><mesh name="p" vertex="{verts}"/></asset><worldbody><geom type="mesh" mesh="p"/></worldbody></mujoco>'
     mujoco.MjModel.from_xml_string(xml)
+
+
+def test_an_open_mesh_becomes_thin_slabs_near_the_body(tmp_path):
+    """A triangle soup (a table top as one open square, a wall sheet 5 m away) is one thin slab
+    per triangle, only where the region reaches, and the simulator accepts them."""
+    import mujoco
+
+    from interact.physics.scene_model import MIN_THICKNESS
+    from interact.scene import Scene
+
+    top = trimesh.Trimesh([[0, 0, 0.7], [1, 0, 0.7], [1, 1, 0.7], [0, 1, 0.7]], [[0, 1, 2], [0, 2, 3]])
+    wall = trimesh.Trimesh([[5, 0, 0], [5, 1, 0], [5, 1, 2], [5, 0, 2]], [[0, 1, 2], [0, 2, 3]])
+    trimesh.util.concatenate([top, wall]).export(tmp_path / "soup.ply")
+    scene = Scene.load(tmp_path / "soup.ply")
+    region = np.array([[-0.5, -0.5, 0.0], [1.5, 1.5, 2.0]])
+    geoms = [g for g in scene_geoms(scene, region) if g.kind == "mesh"]
+    assert len(geoms) == 2                                   # the table's two triangles, not the wall's
+    for g in geoms:
+        assert g.vertices.shape == (6, 3) and np.ptp(g.vertices[:, 2]) == pytest.approx(MIN_THICKNESS)
+        assert abs(g.vertices[:, 2].mean() - 0.7) < 1e-6
+    assets = "".join(f'<mesh name="m{i}" vertex="{" ".join(f"{x:g}" for x in g.vertices.ravel())}"/>'
+                     for i, g in enumerate(geoms))
+    bodies = "".join(f'<geom type="mesh" mesh="m{i}"/>' for i in range(len(geoms)))
+    mujoco.MjModel.from_xml_string(f"<mujoco><asset>{assets}</asset><worldbody>{bodies}</worldbody></mujoco>")
