@@ -37,18 +37,19 @@ def folder(body, tmp_path_factory):
 
 
 def test_simulate_writes_the_figures_the_frames_and_the_pictures(folder, capsys):
-    assert main(["simulate", str(folder)]) == 0
+    assert main(["simulate", str(folder), "--duration", "1"]) == 0
     printed = capsys.readouterr().out
     assert "STABLE" in printed and "bench.seat" in printed
     r = json.loads((folder / "simulation.json").read_text())
     assert r["stable"] is True and r["fell"] is False and r["root_displacement_m"] < 0.05
+    assert r["settings"]["duration"] == 1.0
     assert r["contacts"][0]["object_part"] == "bench.seat" and r["contacts"][0]["weight_share"] > 0.5
     assert {"peak_penetration_m", "torques", "loads", "support_share"} <= set(r)
     frames = read_result(folder / "simulation.npz")        # the viewer's reader: frames as candidates
-    assert frames.count == 51 and frames.best == 50
+    assert frames.count == 26 and frames.best == 25          # 1 s at 25 frames a second
     strip = Image.open(folder / "simulation.png")
     gif = Image.open(folder / "simulation.gif")
-    assert strip.width > 4 * strip.height / 2 and gif.n_frames == 26
+    assert strip.width > 4 * strip.height / 2 and gif.n_frames == 13
     # the strip is not blank: the body's colour is in it
     px = np.asarray(strip.convert("RGB")).reshape(-1, 3).astype(int)
     assert ((px[:, 0] - px[:, 2]) > 80).sum() > 1000
