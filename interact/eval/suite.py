@@ -31,7 +31,8 @@ from interact.optim.config import CONFIG_DIR, OptimConfig
 SUITES_DIR = CONFIG_DIR / "suites"
 _DEFAULT_KEYS = {"body", "config", "seed", "samples"}
 _PROMPT_KEYS = {"scene", "text", "samples", "checks", "seed", "id", "tags"}
-_SUITE_KEYS = {"name", "description", "defaults", "prompts", "include"}
+_SUITE_KEYS = {"name", "description", "defaults", "prompts", "include", "kind"}
+KINDS = ("pose", "motion")   # `kind: motion`: prompts are motions (interact animate), checks interact.motion.checks
 
 
 def suite_names() -> list[str]:
@@ -65,12 +66,15 @@ class Sample:
     config: dict
     checks: list
     tags: list
+    kind: str = "pose"
 
     @property
     def key(self) -> str:
         """What the result depends on: a finished sample is reused only when its key matches."""
-        blob = json.dumps([self.scene, self.text, self.seed, self.body, self.config, self.checks],
-                          sort_keys=True, default=str)
+        parts = [self.scene, self.text, self.seed, self.body, self.config, self.checks]
+        if self.kind != "pose":
+            parts.append(self.kind)
+        blob = json.dumps(parts, sort_keys=True, default=str)
         return hashlib.sha256(blob.encode()).hexdigest()[:16]
 
     def to_dict(self) -> dict:
@@ -85,6 +89,7 @@ class Suite:
     prompts: list[Prompt]
     description: str = ""
     digest: str = ""          # sha256 prefix of the suite file (the suite's version)
+    kind: str = "pose"
 
     def validate_scenes(self) -> None:
         """Load each scene once and check that it exists and has the parts the checks name, so a
@@ -99,7 +104,8 @@ class Suite:
                     scenes[p.scene] = Scene.load(p.scene)
                 except InteractError as exc:
                     raise InteractError(f"{where}: {exc}") from None
-            _validate_checks(p.checks, where, scenes[p.scene])
+            if self.kind == "pose":
+                _validate_checks(p.checks, where, scenes[p.scene])
 
     def samples(self, limit: int | None = None, config=None) -> list[Sample]:
         """Every sample in suite order (prompt by prompt); `limit` keeps the first N; `config`
@@ -113,7 +119,7 @@ class Suite:
             for j in range(p.samples):
                 out.append(Sample(id=f"{base}__s{j}", prompt_index=i, sample_index=j, scene=p.scene,
                                   text=p.text, seed=p.seed + j, body=body, config=cfg_dict, checks=p.checks,
-                                  tags=list(p.tags)))
+                                  tags=list(p.tags), kind=self.kind))
         return out[:limit] if limit is not None else out
 
 
@@ -174,6 +180,9 @@ def load_suite(name_or_path) -> Suite:
     bad = sorted(set(defaults) - _DEFAULT_KEYS)
     if bad:
         raise InteractError(f"{path}: unknown default(s) {', '.join(bad)} (known: {', '.join(sorted(_DEFAULT_KEYS))})")
+    kind = str(raw.get("kind", "pose"))
+    if kind not in KINDS:
+        raise InteractError(f"{path}: kind must be one of {', '.join(KINDS)}, got {kind!r}")
     seed = _int(defaults.get("seed", 0), path, "defaults.seed")
     samples = _int(defaults.get("samples", 1), path, "defaults.samples", minimum=1)
     prompts, seen = [], {}
@@ -187,7 +196,7 @@ def load_suite(name_or_path) -> Suite:
         checks = p.get("checks") or []
         if not isinstance(checks, list):
             raise InteractError(f"{where}: `checks` must be a list")
-        _validate_checks(checks, where)
+        _validate_checks(checks, where, kind=kind)
         prompt = Prompt(scene=str(p["scene"]), text=str(p["text"]).strip(),
                         samples=_int(p.get("samples", samples), where, "samples", minimum=1), checks=checks,
                         seed=_int(p.get("seed", seed), where, "seed"), tags=list(p.get("tags") or []),
@@ -200,7 +209,7 @@ def load_suite(name_or_path) -> Suite:
         prompts.append(prompt)
     return Suite(name=str(raw.get("name") or path.stem), path=str(path), defaults={**defaults, "seed": seed,
                  "samples": samples}, prompts=prompts, description=str(raw.get("description", "")),
-                 digest=hashlib.sha256(text.encode()).hexdigest()[:12])
+                 digest=hashlib.sha256(text.encode()).hexdigest()[:12], kind=kind)
 
 
 def _read(path: Path) -> tuple[dict, str]:
@@ -221,11 +230,15 @@ def _read(path: Path) -> tuple[dict, str]:
     return raw, text
 
 
-def _validate_checks(checks: list, where: str, scene=None) -> None:
+def _validate_checks(checks: list, where: str, scene=None, kind: str = "pose") -> None:
     from interact.eval.checks import validate_checks
+    from interact.motion.checks import validate_motion_checks
 
     try:
-        validate_checks(checks, scene=scene)
+        if kind == "motion":
+            validate_motion_checks(checks)
+        else:
+            validate_checks(checks, scene=scene)
     except InteractError as exc:
         raise InteractError(f"{where}: {exc}") from None
 

@@ -65,6 +65,8 @@ def evaluate_sample(sample: dict, draw=None) -> dict:
     the result folder's pictures (`Result.save`'s hook)."""
     import torch
 
+    if sample.get("kind") == "motion":
+        return evaluate_motion_sample(sample)
     torch.set_num_threads(1)
     t0 = time.perf_counter()
     warm = _CACHE["done"] > 0
@@ -129,6 +131,43 @@ def evaluate_sample(sample: dict, draw=None) -> dict:
         timings["optimise"] = float(result.timings.get("total", 0.0))
         timings["preview"] = float(result.timings.get("preview", 0.0))
         record["timings"] = timings
+    except Exception as exc:  # recorded, the run goes on
+        record.update(status="error", error=f"{type(exc).__name__}: {exc}", traceback=traceback.format_exc())
+        files = {}
+    record["passed"] = sample_passed(record)
+    record.setdefault("timings", {})["sample"] = time.perf_counter() - t0
+    record["timings"] = {k: round(float(v), 4) for k, v in record["timings"].items()}
+    return {"record": record, "files": files}
+
+
+def evaluate_motion_sample(sample: dict) -> dict:
+    """A motion suite's sample (`kind: motion`): `interact animate`, its motion checks and metrics
+    (`interact.motion.evaluate`); the same record layout, motion.npz etc. as the sample's files."""
+    import torch
+
+    torch.set_num_threads(1)
+    t0 = time.perf_counter()
+    warm = _CACHE["done"] > 0
+    _CACHE["done"] += 1
+    record = {k: sample[k] for k in ("id", "key", "prompt_index", "sample_index", "scene", "text", "seed", "tags")}
+    record.update(version=RECORD_VERSION, status="ok", error=None, code=code_digest(), kind="motion",
+                  worker={"host": socket.gethostname(), "pid": os.getpid(), "warm": warm})
+    files = {}
+    try:
+        from interact import __version__
+        from interact.body import BodyModel
+        from interact.motion.evaluate import run_motion_sample
+        from interact.scene import Scene
+
+        record["interact_version"] = __version__
+        body = _CACHE["bodies"].get(sample["body"])
+        if body is None:
+            body = _CACHE["bodies"][sample["body"]] = BodyModel.load(sample["body"])
+        scene = _CACHE["scenes"].get(sample["scene"])
+        if scene is None:
+            scene = _CACHE["scenes"][sample["scene"]] = Scene.load(sample["scene"])
+        fields, files = run_motion_sample(sample, body=body, scene=scene)
+        record.update(fields)
     except Exception as exc:  # recorded, the run goes on
         record.update(status="error", error=f"{type(exc).__name__}: {exc}", traceback=traceback.format_exc())
         files = {}

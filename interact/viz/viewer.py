@@ -4,7 +4,9 @@
 (or a result.npz with a scene); `Viewer(result).run()` opens an Open3D legacy
 `VisualizerWithKeyCallback` window (fast on CPU-only OpenGL, unlike `gui.Application`).
 Keys (`KEYS`, printed by `h`): n/p next/previous candidate (by rank), c contacts, x penetration
-heat map, k skeleton, o object parts, s screenshot, r reset view, h help, q quit.
+heat map, k skeleton, o object parts, s screenshot, r reset view, h help, q quit. On a motion
+(`interact.motion.folder.read_motion`: frames where a result has candidates) space plays and
+pauses, `,`/`.` (and n/p) step frames, `[`/`]` halve/double the speed; the title shows the frame.
 
 What it draws lives in `overlays` (colours, heat map, skeleton, framing) and what it says in
 `scores` (a candidate's measured scores, console line, title): plain numpy, testable without a window.
@@ -41,8 +43,16 @@ KEYS = (
     ("h", "this help"),
     ("q", "quit"),
 )
+MOTION_KEYS = (   # on a motion (`interact animate` folder); n/p step frames too
+    (" ", "play / pause (space)"),
+    (",", "previous frame"),
+    (".", "next frame"),
+    ("[", "slower (half speed)"),
+    ("]", "faster (double speed)"),
+)
 def help_text() -> str:
-    return "keys:\n" + "\n".join(f"  {k}  {what}" for k, what in KEYS)
+    return ("keys:\n" + "\n".join(f"  {k}  {what}" for k, what in KEYS) + "\nmotions (n/p step frames too):\n"
+            + "\n".join(f"  {k}  {what}" for k, what in MOTION_KEYS[1:]) + "\n  space  play / pause")
 
 
 # ---------------------------------------------------------------------------------- the window
@@ -64,6 +74,9 @@ class Viewer:
         self.frame_ms: float | None = None
         self._script: list[str] = []
         self._screenshot_at: float | None = None
+        # a motion folder (interact.motion.folder.MotionFolder): frames stand where candidates do
+        self.fps = getattr(data, "fps", None)
+        self.playing, self.speed, self._clock = False, 1.0, None
 
     # -- set-up -----------------------------------------------------------------------------
     def open(self) -> None:
@@ -92,7 +105,7 @@ class Viewer:
         for g in self._scene_geoms.values():
             self.vis.add_geometry(g, reset_bounding_box=True)
         self.vis.add_geometry(self.body_mesh, reset_bounding_box=True)
-        for ch, _ in KEYS:
+        for ch, _ in KEYS + MOTION_KEYS:
             self.vis.register_key_callback(ord(ch.upper()), self._callback(ch))
         self.reset_view(quiet=True)
         self._show_candidate()
@@ -197,7 +210,10 @@ class Viewer:
         """Do what key `ch` does (the window's callbacks and `--keys` both come here)."""
         action = {"n": lambda: self.step(+1), "p": lambda: self.step(-1), "c": self.toggle_contacts,
                   "x": self.toggle_penetration, "k": self.toggle_skeleton, "o": self.toggle_parts,
-                  "s": self.screenshot, "r": self.reset_view, "h": self.help, "q": self.quit}.get(ch.lower())
+                  "s": self.screenshot, "r": self.reset_view, "h": self.help, "q": self.quit,
+                  " ": self.toggle_play, ",": lambda: self.step(-1), ".": lambda: self.step(+1),
+                  "[": lambda: self.set_speed(0.5 * self.speed), "]": lambda: self.set_speed(2.0 * self.speed)
+                  }.get(ch.lower())
         if action is None:
             self._say(f"no key {ch!r}; press h for the keys")
             return
@@ -207,6 +223,47 @@ class Viewer:
         order = self.data.order
         self.current = order[(order.index(self.current) + delta) % len(order)]
         self._show_candidate()
+
+    def toggle_play(self) -> None:
+        """Play or pause a motion at `speed` times its frame rate (from the frame shown)."""
+        if self.fps is None:
+            self._say("play: this is a single result, not a motion (interact animate writes motions)")
+            return
+        self.playing = not self.playing
+        self._clock = (time.perf_counter(), self.current) if self.playing else None
+        self.vis.register_animation_callback(self._play_tick if self.playing else None)
+        self._say(f"{'playing' if self.playing else 'paused'} at x{self.speed:g}, frame {self.current}")
+        self._set_title()
+
+    def set_speed(self, speed: float) -> None:
+        self.speed = float(min(max(speed, 1 / 16), 16.0))
+        if self.playing:
+            self._clock = (time.perf_counter(), self.current)
+        self._say(f"speed x{self.speed:g}")
+        self._set_title()
+
+    def _play_tick(self, vis) -> bool:
+        if self._clock is None:          # paused in this frame's key callback
+            return False
+        t0, f0 = self._clock
+        frame = (f0 + int((time.perf_counter() - t0) * self.fps * self.speed)) % self.data.count
+        if frame != self.current:
+            self.current = frame
+            self._show_candidate(quiet=True)
+            return True
+        time.sleep(0.005)
+        return False
+
+    def _set_title(self) -> None:
+        if self.fps is None:
+            self.title.set(format_title(self.scores, self.data.prompt))
+            return
+        s, n = self.scores, self.data.count
+        step = self.data.step_at(self.current)
+        self.title.set(f"interact view - {self.data.prompt} - frame {self.current + 1}/{n}  "
+                       f"{self.current / self.fps:.2f}/{(n - 1) / self.fps:.2f} s  x{self.speed:g} "
+                       f"{'playing' if self.playing else 'paused'}" + (f" | {step}" if step else "")
+                       + f" | non-collision {s['non_collision']:.3f} | pen {100 * s['penetration_max']:.1f} cm")
 
     def toggle_contacts(self) -> None:
         self.show_contacts = not self.show_contacts
@@ -296,7 +353,7 @@ class Viewer:
         self.vis.close()
 
     # -- drawing ----------------------------------------------------------------------------
-    def _show_candidate(self) -> None:
+    def _show_candidate(self, quiet: bool = False) -> None:
         import open3d as o3d
 
         verts, _ = self.data.pose(self.current)
@@ -309,8 +366,9 @@ class Viewer:
         self._recolour()
         if self.show_skeleton:
             self._update_skeleton()
-        self._say(format_scores(self.scores))
-        self.title.set(format_title(self.scores, self.data.prompt))
+        if not quiet:
+            self._say(format_scores(self.scores).replace("candidate", "frame", 1) if self.fps else format_scores(self.scores))
+        self._set_title()
 
     def _body_colours(self) -> np.ndarray:
         n = len(self._contact)
@@ -391,7 +449,7 @@ class Viewer:
         loop goes back to waiting for events (no busy loop)."""
         if not self._started:
             self._started = True
-            self.title.set(format_title(self.scores, self.data.prompt))  # Open3D resets it as run() starts
+            self._set_title()  # Open3D resets it as run() starts
             self._say(f"window open ({self.width}x{self.height}, first frame {self.frame_ms:.0f} ms); "
                       "press h for the keys")
             if self._screenshot_at is not None:
@@ -408,7 +466,7 @@ class Viewer:
             self._screenshot_at = None
             self.quit()
             return False
-        vis.register_animation_callback(None)
+        vis.register_animation_callback(self._play_tick if self.playing else None)
         return False
 
     def _callback(self, ch: str):
@@ -427,7 +485,7 @@ class Viewer:
 def script_keys(keys: str) -> list[str]:
     """`--keys` text -> the keys to press (spaces and commas separate nothing)."""
     script = [k.lower() for k in keys if not k.isspace() and k != ","]
-    unknown = sorted(set(script) - {k for k, _ in KEYS})
+    unknown = sorted(set(script) - {k for k, _ in KEYS + MOTION_KEYS})
     if unknown:
         raise InteractError(f"--keys has unknown key(s) {', '.join(map(repr, unknown))}: use "
                             f"{''.join(k for k, _ in KEYS)} (see interact view --help)")
