@@ -44,7 +44,10 @@ def _hops(parents: np.ndarray) -> np.ndarray:
 class SelfContact:
     """`SelfContact(model)(joints)` -> (B,) sum of squared capsule overlaps (metres^2)."""
 
-    def __init__(self, model, device="cpu"):
+    def __init__(self, model, device="cpu", touching=()):
+        """`touching`: (vertex ids, vertex ids) of surfaces asked to touch (a hand on the chin): the
+        capsules that carry them are not compared, since skin on skin inside a capsule's radius
+        (the chin within the head's) is no penetration."""
         names = list(model.joint_names)
         index = {n: i for i, n in enumerate(names)}
         hand_end = "{s}_middle1" if "left_middle1" in index else "{s}_hand"
@@ -64,7 +67,11 @@ class SelfContact:
         hops = _hops(np.asarray(model.parents))
         near = np.array([[min(hops[x, y] for x in segs[i] for y in segs[j]) for j in range(len(segs))]
                          for i in range(len(segs))])
-        i, j = np.nonzero(np.triu(near >= MIN_HOPS, 1))
+        compared = near >= MIN_HOPS
+        for a_ids, b_ids in touching:
+            owners = [np.array([bool({sa, sb} & set(dominant[ids].tolist())) for sa, sb in segs]) for ids in (a_ids, b_ids)]
+            compared &= ~(np.outer(owners[0], owners[1]) | np.outer(owners[1], owners[0]))
+        i, j = np.nonzero(np.triu(compared, 1))
         ends = np.asarray(segs)
         self.segments = segs
         self.radii = radii
@@ -122,9 +129,10 @@ HEAD_REGIONS = {
     "eyes": ((0.50, 0.68), True, (0.0, 0.75)),
     "mouth": ((0.16, 0.34), True, (0.0, 0.4)),
     "chin": ((-0.01, 0.18), True, (0.0, 0.5)),
-    "ear": ((0.38, 0.66), False, (0.78, 1.01)),   # sided
+    "ear": ((0.38, 0.66), False, (0.78, 1.01)),   # sided; in the middle of the head's depth
 }
 FRONT_DEPTH = 0.35   # "front": the front 35% of the head's depth
+EAR_DEPTH = (0.25, 0.65)   # an ear: this band of the head's depth (from the back)
 
 
 def _head_region(v: np.ndarray, ids: np.ndarray, name: str, side: str | None) -> np.ndarray:
@@ -135,8 +143,11 @@ def _head_region(v: np.ndarray, ids: np.ndarray, name: str, side: str | None) ->
     lateral = (p[:, 0] - centre_x) / half
     (a, b), front, band = HEAD_REGIONS[name]
     keep = (u >= a) & (u < b)
+    depth = (p[:, 2] - lo[2]) / max(hi[2] - lo[2], 1e-6)
     if front:
-        keep &= p[:, 2] > hi[2] - FRONT_DEPTH * (hi[2] - lo[2])
+        keep &= depth > 1.0 - FRONT_DEPTH
+    if name == "ear":
+        keep &= (depth >= EAR_DEPTH[0]) & (depth < EAR_DEPTH[1])
     if band is not None:
         lat = lateral if side == "left" else -lateral if side == "right" else np.abs(lateral)
         keep &= (lat >= band[0]) & (lat < band[1])
@@ -165,3 +176,16 @@ def surface(model, name: str) -> np.ndarray:
         raise KeyError(name)
     cache[name] = ids
     return ids
+
+
+def pairwise_distances(a: torch.Tensor, b: torch.Tensor) -> torch.Tensor:
+    """(..., n, m) distances between point sets (..., n, 3) and (..., m, 3), written out: for the
+    small sets of a self-contact this is far faster than `torch.cdist` forward and backward."""
+    return (a[..., :, None, :] - b[..., None, :, :]).pow(2).sum(-1).add(1e-12).sqrt()
+
+
+def soft_closest(a: torch.Tensor, b: torch.Tensor, tau: float = 0.004) -> torch.Tensor:
+    """(...,) a soft minimum (temperature `tau` metres) of the distances between two point sets."""
+    d = pairwise_distances(a, b).flatten(-2)
+    return -tau * torch.logsumexp(-d / tau, dim=-1)
+

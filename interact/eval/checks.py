@@ -66,6 +66,7 @@ SPECS = {
     "penetration": _Spec({}, {"max": "num"}),
     "not_floating": _Spec({}, {"tolerance": "num"}),
     "feet_on": _Spec({"part": "str"}, {"within": "num", "any": "bool"}),
+    "self_contact": _Spec({"body_part": "names", "surface": "str"}, {"within": "num", "apart": "bool", "any": "bool"}),
 }
 
 
@@ -392,7 +393,31 @@ def check_feet_on(c, x: _Ctx) -> dict:
     return _result("feet_on", passed, value, f"{text} m from {c['part']} (within {tol}{either})")
 
 
+def check_self_contact(c, x: _Ctx) -> dict:
+    """A body part resting on another surface of the body (`interact.body.self_contact.surface`
+    names: forehead, left_knee, ...): the closest distance of their vertices on the mesh; with
+    `apart: true`, the parts must stay farther than `within` (default 0.05 m)."""
+    from scipy.spatial import cKDTree
+
+    from interact.body.self_contact import surface
+
+    apart = c.get("apart", False)
+    tol = c.get("within", 0.05 if apart else measure.CONTACT_TOLERANCE)
+    try:
+        tree = cKDTree(x.V[surface(x.r.body, c["surface"])])
+        d = {p: float(tree.query(x.V[surface(x.r.body, p)])[0].min()) for p in _listed(c["body_part"])}
+    except KeyError as exc:
+        raise InteractError(f"self_contact check: the body has no surface {exc.args[0]!r} "
+                            f"(a body part, forehead, eyes, mouth, chin, crown, left_ear, left_hip, ...)") from None
+    any_ = c.get("any", False)
+    passed, text = _combine(d, any_, (lambda v: v > tol) if apart else (lambda v: v <= tol))
+    value = min(d.values()) if any_ else max(d.values())
+    return _result("self_contact", passed, value, f"{text} m from {c['surface']} "
+                   f"({'beyond' if apart else 'within'} {tol})")
+
+
 CHECKS = {
+    "self_contact": check_self_contact,
     "relation": check_relation, "near": check_near, "pelvis_above": check_pelvis_above,
     "joint_angle": check_joint_angle, "height": check_height, "distance": check_distance, "torso": check_torso,
     "non_collision": check_non_collision, "penetration": check_penetration, "not_floating": check_not_floating,

@@ -26,6 +26,7 @@ import torch
 from interact.body.prior import joint_limits, limit_penalty
 from interact.body.rotations import rot6d_to_matrix
 from interact.body.parts_vocab import base_name
+from interact.body.self_contact import soft_closest
 from interact.optim.problem import HAND_PARTS
 
 STANDING = ("standing", "walking", "leaning")
@@ -113,8 +114,7 @@ class Objective:
         TOUCH_GAP, or within APART for parts kept apart."""
         cost = verts.new_zeros(verts.shape[0])
         for t, a, b in self.touches:
-            d = torch.cdist(verts[:, a], verts[:, b]).flatten(1)
-            near = softmin(d, tau=0.004)
+            near = soft_closest(verts[:, a], verts[:, b])
             cost = cost + (torch.relu(APART - near) if t.contact.apart else torch.relu(near - TOUCH_GAP))
         return cost
 

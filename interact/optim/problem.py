@@ -116,7 +116,8 @@ class Problem:
 
             self.align = AlignmentModel.load()
             self.align_text = torch.as_tensor(encode([", ".join(phrases)])[0])
-        self.self_contact = SelfContact(body, self.device)
+        self.self_contact = SelfContact(body, self.device, [(t.ids, t.surface_ids) for t in self.touches
+                                                            if not t.contact.apart])
         self.hand_contact = any(base_name(t.body_part) in HAND_PARTS for t in self.targets)
         self.fingertip_contact = any(t.groups is not None for t in self.targets)
         self.palm_ids = np.concatenate([np.concatenate(t.palm) for t in self.targets if t.palm is not None] or

@@ -252,7 +252,10 @@ def _explicit_contact(p: Matcher, st: _State, c: _Clause) -> bool:
 
 
 def _affordance(p: Matcher, st: _State, c: _Clause) -> bool:
-    """ "perched on the bench", "sitting", "sits at the piano and plays": an affordance's contacts."""
+    """ "perched on the bench", "sitting", "sits at the piano and plays": an affordance's contacts
+    (not for a clause about the body itself: "hugging the knees")."""
+    if c.touches and not c.objs:
+        return False
     named = {p.s.object_of(m.target) for m in c.objs}
     preps = [preposition(c.tokens, o.start) for o in c.objs]
     # "walking on a bridge": a contact preposition says the clause touches what it names, so an
@@ -289,8 +292,9 @@ def _affordance(p: Matcher, st: _State, c: _Clause) -> bool:
 
 
 def _stated_posture(p: Matcher, st: _State, c: _Clause) -> bool:
-    """A clause that states a posture and matches no affordance: the posture, and a pose to score."""
-    if c.p_score < T.T_POSTURE:
+    """A clause that states a posture and matches no affordance: the posture, and a pose to score
+    (a self-contact's body words state none: "hugging the knees" is no kneeling)."""
+    if c.p_score < T.T_POSTURE or c.touches:
         return False
     st.stated.append((c.p_score, c.posture, c.text))
     st.intent.pose_phrases.append(c.text)
@@ -302,7 +306,7 @@ def _pose_or_unknown(p: Matcher, st: _State, c: _Clause) -> bool:
     pose_like = float((p.v.pose_emb @ c.emb).max())
     if (c.bodies or c.touches or pose_like >= T.T_POSE) and not c.objs:
         st.intent.pose_phrases.append(c.text)
-    elif not c.objs and (a := best_action(c.text)) is not None and a.similarity >= T.T_ACTION:
+    elif not c.objs and (a := best_action(c.text)) is not None and a.similarity >= T.T_ACTION_OTHER:
         st.intent.pose_phrases.append(c.text)   # "conducting an orchestra": an action of the library
     else:
         st.intent.unknown.append(c.text)
@@ -338,7 +342,7 @@ def _accept_actions(st: _State, found: list) -> None:
                 and frozenset((posture, intent.posture)) not in T.COMPATIBLE_POSTURES:
             continue
         said = [x for x in explicit if x.clause in a.clause or a.clause in x.clause]
-        if said and not {family(b) for b, _ in a.touches} & {family(x.body_part) for x in said}:
+        if said and a.touches and not {family(b) for b, _ in a.touches} & {family(x.body_part) for x in said}:
             continue
         intent.actions.append({"action": a.action, "clause": a.clause, "matched": a.matched,
                                "similarity": round(a.similarity, 4), "side": a.side})

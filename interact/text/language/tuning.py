@@ -16,6 +16,7 @@ T_POSTURE_EXPLICIT = 0.75  # ... a clause that names a contact, too
 T_POSE = 0.40        # a clause reads like a pose description
 T_KIND = 0.75        # a verb says the contact kind
 T_ACTION = 0.72      # a clause names an action of the library (it then explains words such as "tree")
+T_ACTION_OTHER = 0.62  # ... a clause that is no pose phrase otherwise (unrelated clauses score up to ~0.58)
 POSTURE_BONUS = 0.05  # an affordance whose posture the clause states is preferred by this
 GENERATED_PENALTY = 0.02  # a declared phrase beats a template text of another affordance on a tie
 MARGIN = 0.03        # an affordance must beat the non-contact phrases by this

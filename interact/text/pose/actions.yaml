@@ -34,7 +34,7 @@ thinking:
   posecodes: ["{s}_elbow_bent", "{s}_hand_near_face"]
   touches: ["{s}_hand chin"]
 shrugging:
-  phrases: [shrugging, shrugging the shoulders, a shrug with the palms up, not knowing gesture]
+  phrases: [shrugging, shrugging the shoulders, a shrug with the palms up, a puzzled shrug with raised palms]
   posecodes: [left_elbow_right_angle, right_elbow_right_angle, left_hand_low]
 stretching_up:
   phrases: [stretching, stretching the arms overhead, a full-body stretch reaching up, stretching upward after waking]
@@ -67,10 +67,10 @@ tree_pose:
   posecodes: ["standing_on_{o}_leg", "{s}_knee_bent", left_hand_at_chest, right_hand_at_chest]
   touches: ["{s}_foot {o}_thigh", left_palm right_palm]
 warrior_one:
-  phrases: [warrior one pose, warrior I, yoga warrior pose with arms overhead, lunging with the arms raised in yoga]
+  phrases: [warrior I pose, the first warrior pose, yoga warrior pose with arms overhead, lunging with the arms raised in yoga]
   posecodes: ["lunging_{s}", arms_raised]
 warrior_two:
-  phrases: [warrior two pose, warrior II, yoga warrior with arms stretched out, lunge with the arms out to the sides]
+  phrases: [warrior II pose, the second warrior pose, yoga warrior with arms stretched out, lunge with the arms out to the sides]
   posecodes: ["lunging_{s}", t_pose]
 downward_dog:
   phrases: [downward dog, downward facing dog, yoga downward dog pose, hands and feet on the floor with the hips up high]
@@ -113,7 +113,7 @@ reading_book:
   holds: book
 hands_behind_head:
   phrases: [hands behind the head, relaxing with the hands clasped behind the head, fingers laced behind the head, elbows out with the hands behind the head]
-  posecodes: [left_elbow_bent, right_elbow_bent, left_hand_behind, right_hand_behind]
+  posecodes: [left_elbow_bent, right_elbow_bent]
   touches: [left_hand head, right_hand head]
 covering_eyes:
   phrases: [covering the eyes, hands over the eyes, hiding the eyes with the hands, peekaboo with the hands on the eyes]
@@ -158,7 +158,7 @@ hugging_knees:
   touches: [left_hand left_shin, right_hand right_shin]
 knee_to_chest:
   phrases: [knee to the chest, pulling one knee up to the chest, hugging one knee to the chest, drawing the knee up to the chest]
-  posecodes: ["{o}_foot_on_ground", "{s}_knee_fully_bent"]
+  posecodes: ["{o}_foot_on_ground", "{s}_hip_bent"]
   touches: ["{s}_knee chest", "{s}_hand {s}_shin"]
 kicking:
   phrases: [kicking, a front kick, kicking a ball forward, kicking the leg out straight]
@@ -170,7 +170,7 @@ jumping_jack:
   phrases: [jumping jack, star jump, arms and legs spread in a star, doing jumping jacks]
   posecodes: [feet_wide_apart, left_hand_above_head, right_hand_above_head]
 surrendering:
-  phrases: [surrendering, hands up in surrender, giving up with the hands raised, hands up don't shoot]
+  phrases: [surrendering, hands up in surrender, giving up with the hands raised, putting the hands up to surrender]
   posecodes: [left_hand_above_head, right_hand_above_head, left_elbow_bent, right_elbow_bent]
 flexing:
   phrases: [flexing the muscles, showing off the biceps, a double biceps pose, bodybuilder flexing both arms]
@@ -233,7 +233,7 @@ tying_shoe:
   phrases: [tying a shoe, tying the shoelaces, kneeling to tie a shoe, bending down to tie the laces]
   posture: kneeling
   side: right
-  posecodes: ["kneeling_on_{s}_knee"]
+  posecodes: ["{s}_knee_on_ground", "{o}_foot_on_ground", "{o}_knee_bent"]
   touches: ["left_hand {o}_foot", "right_hand {o}_foot"]
 sleeping_on_side:
   phrases: [sleeping on the side, lying on the side with the head on the hand, napping on one side, resting the head on the arm]

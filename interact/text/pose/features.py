@@ -167,7 +167,7 @@ QUANTITIES: dict[str, Quantity] = {
     "wrist_to_ankle": Quantity(lambda F_, s: norm(F_.s(s, "wrist") - F_.s(s, "ankle")), "m"),
     "wrist_to_crown": Quantity(lambda F_, s: norm(F_.s(s, "wrist") - (F_.p("head") + _offset(F_, F_.up, 0.10))), "m"),
     "wrist_to_chest_front": Quantity(lambda F_, s: norm(F_.s(s, "wrist") - (
-        F_.p("spine3") + _offset(F_, F_.up, 0.08) + _offset(F_, F_.forward, 0.20))), "m"),
+        F_.p("spine3") + _offset(F_, F_.forward, 0.20))), "m"),
     "wrist_to_other_elbow": Quantity(lambda F_, s: norm(F_.s(s, "wrist") - F_.s(OTHER[s], "elbow")), "m"),
     # legs
     "knee_over_hip": Quantity(lambda F_, s: F_.s(s, "knee")[:, 2] - F_.s(s, "hip")[:, 2], "m"),

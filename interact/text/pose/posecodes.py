@@ -61,7 +61,7 @@ SIDED_ROWS = (
     ("{s}_hand_on_knee", "position", "{s}_hand_place", "the {s} hand is on the {s} knee", "{s}_arm", "wrist_to_knee",
      (("<", 0.14),)),
     ("{s}_hand_near_foot", "position", "{s}_hand_place", "the {s} hand touches the {s} foot", "{s}_arm", "wrist_to_ankle",
-     (("<", 0.18),)),
+     (("<", 0.25),)),
     ("{s}_hand_at_chest", "position", "{s}_hand_place", "the {s} hand is in front of the chest", "{s}_arm",
      "wrist_to_chest_front", (("<", 0.12),)),
     # arm directions

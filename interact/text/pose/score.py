@@ -111,7 +111,7 @@ CONCEPTS: dict[str, tuple[str, str, list[str]]] = {
         "hands placed on the hips", "hand resting on the hip",
     ]),
     "hands_together": ("hands_together", "both", [
-        "hands together", "hands joined", "clapping", "palms together", "praying hands", "holding the hands together",
+        "hands together", "hands joined", "palms together", "praying hands", "holding the hands together",
         "clasping the hands",
     ]),
     "feet_wide": ("feet_wide_apart", "both", [
@@ -124,8 +124,7 @@ CONCEPTS: dict[str, tuple[str, str, list[str]]] = {
         "hand to the forehead",
     ]),
     "hand_on_head": ("{s}_hand_on_head", "any", [
-        "hand on the head", "hands on top of the head", "hands behind the head", "scratching the head",
-        "hand resting on the head",
+        "hand on the head", "hands on top of the head", "hand resting on the head",
     ]),
     "hand_behind": ("{s}_hand_behind", "any", ["hands behind the back", "hand behind the back", "arms behind the back"]),
     "arm_down": ("{s}_arm_down|arms_down", "any", [
