@@ -52,7 +52,8 @@ prompts:
   - scene: ../shared/data/meshes/stairs_120.ply
     text: "sitting on the steps"
     checks:
-      - {check: relation, body_part: buttocks, object_part: stairs_120.step_1, within: 0.03}
+      - {check: relation, body_part: buttocks, object_part: stairs_120.step_3, within: 0.03}
+      - {check: relation, body_part: soles, object_part: stairs_120.step_1, within: 0.03}
       - {check: non_collision, min: 0.98}
       - {check: not_floating}
   # ---------------------------------------------------------------- a whole cafe (walls, bar, seats; floor at 0.19 m)

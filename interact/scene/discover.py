@@ -124,6 +124,8 @@ def discover(mesh: trimesh.Trimesh, walk_in: bool) -> Discovery:
         counts[NOUNS[cls][0]] = counts.get(NOUNS[cls][0], 0) + 1
     index: dict[str, int] = {}
     seat_facing = None
+    # steps are numbered from the bottom (step_1 the lowest), everything else by size
+    found.sort(key=lambda f: (f[0] == "step", f[1].z if f[0] == "step" else -f[1].area))
     for cls, p, around in found:
         base = NOUNS[cls][0]
         numbered = counts[base] > 1
@@ -171,6 +173,16 @@ def discover(mesh: trimesh.Trimesh, walk_in: bool) -> Discovery:
                 front = _open_side(o3d_scene, p, floor_z)
                 out.fronts[key] = (np.append(front, 0.0), -np.append(front, 0.0))
             out.affordances += _surface_affordances(key, cls, numbered)
+    steps = [k for k, c in out.classes.items() if c == "step"]
+    out.affordances += _stair_sitting(steps)
+    if len(steps) >= 2:   # a flight faces down its steps: who sits or stands on it looks that way
+        lo_c, hi_c = (mesh.triangles_center[out.parts[k]].mean(0) for k in (steps[0], steps[-1]))
+        down = np.array([lo_c[0] - hi_c[0], lo_c[1] - hi_c[1], 0.0])
+        if np.linalg.norm(down) > 1e-6:
+            down /= np.linalg.norm(down)
+            for k in steps:
+                out.fronts[k] = (down, down)
+            seat_facing = down if seat_facing is None else seat_facing
     if walk_in:
         for key, faces, normal in _walls(mesh, normals, taken, floor_z, o3d_scene):
             taken[faces] = True
@@ -477,9 +489,7 @@ def _surface_affordances(key: str, cls: str, numbered: bool) -> list[Affordance]
     nouns = _words(cls)
     if cls == "step":
         return [_aff(_act("stand", key, numbered), [("left_sole", key, "on"), ("right_sole", key, "on")], "standing",
-                     ["standing on the {n}", "stand on the {n}"], nouns),
-                _aff(_act("sit", key, numbered), [("buttocks", key, "on")], "sitting",
-                     ["sitting on the {n}", "sit on the {n}"], nouns)]
+                     ["standing on the {n}", "stand on the {n}"], nouns)]
     if cls == "perch":
         return [_aff(_act("perch", key, numbered), [("buttocks", key, "on")], "sitting",
                      ["perched on the {n}", "leaning on the {n}", "sitting on the {n}", "resting on the {n}"], nouns)]
@@ -490,6 +500,19 @@ def _surface_affordances(key: str, cls: str, numbered: bool) -> list[Affordance]
                  ["hand on the {n}", "touching the {n}"], nouns),
             _aff(_act("sit_on", key, numbered), [("buttocks", key, "on")], "sitting",
                  ["sitting on the {n}", "sitting up on the {n}", "perched on the {n}"], nouns)]
+
+
+def _stair_sitting(steps: list[str]) -> list[Affordance]:
+    """Sitting on stairs, as people do: on the third step with the feet two steps down (on the
+    first, or the floor below a lower one); the first listed is the usual one."""
+    out = []
+    order = sorted(range(len(steps)), key=lambda i: (i != 2, i))
+    for i in order:
+        feet = steps[i - 2] if i >= 2 else "floor.surface"
+        out.append(_aff(_act("sit", steps[i], len(steps) > 1), [("buttocks", steps[i], "on"), ("left_sole", feet, "on"),
+                                                                  ("right_sole", feet, "on")], "sitting",
+                        ["sitting on the {n}", "sit on the {n}", "sitting on a step"], _words("step")))
+    return out
 
 
 def _wall_affordances(key: str) -> list[Affordance]:

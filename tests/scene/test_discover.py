@@ -52,3 +52,12 @@ def test_armchair_sofa_and_bed_from_their_shapes(tmp_path):
     s = Scene.load(tmp_path / "sofa.ply")
     rels = {(r.body_part, r.object_part) for r in parse("lying on the couch", s).relations}
     assert ("back", "sofa.seat") in rels
+
+
+def test_prox_scan_gets_the_same_discovery(room, tmp_path):
+    npy, js = room.export_prox(tmp_path / "kitchen.json", dim=48)
+    trimesh.util.concatenate(list(room.object("kitchen").parts.values())).export(tmp_path / "kitchen.ply")
+    s = Scene.load(js)
+    assert s.prox_grid is not None
+    assert set(s.object("kitchen").classes.values()) >= {"counter", "seat", "backrest", "wall"}
+    assert any(a.action == "sit_on" for a in s.affordances)
