@@ -61,3 +61,23 @@ def test_prox_scan_gets_the_same_discovery(room, tmp_path):
     assert s.prox_grid is not None
     assert set(s.object("kitchen").classes.values()) >= {"counter", "seat", "backrest", "wall"}
     assert any(a.action == "sit_on" for a in s.affordances)
+
+
+def test_y_up_centimetre_obj_is_turned_and_scaled_and_says_so(tmp_path, capsys):
+    box = lambda lo, hi: trimesh.creation.box(bounds=[lo, hi])   # noqa: E731
+    chair = trimesh.util.concatenate([box([-0.23, -0.23, 0.41], [0.23, 0.23, 0.45]),
+                                      box([-0.23, -0.23, 0.45], [0.23, -0.19, 0.9])]
+                                     + [box([x, y, 0], [x + 0.04, y + 0.04, 0.41]) for x in (-0.23, 0.19)
+                                        for y in (-0.23, 0.19)])
+    chair.apply_transform(trimesh.transformations.rotation_matrix(-np.pi / 2, [1, 0, 0]))   # Z-up -> Y-up
+    chair.apply_scale(100.0)                                                                # metres -> cm
+    chair.export(tmp_path / "chair.obj")
+    s = Scene.load(tmp_path / "chair.obj")
+    o = s.object("chair")
+    assert any("Y-up" in n for n in o.notes) and any("centimetres" in n for n in o.notes)
+    assert abs(s.part_mesh("chair.seat").bounds[1, 2] - 0.45) < 0.01      # upright, in metres
+    assert np.allclose(o.facing, [0, 1, 0], atol=1e-6)
+    kept = Scene.load(tmp_path / "chair.obj", up="z", scale=1.0)
+    assert kept.object("chair").notes[0].startswith("chair:") and kept.bounds[1, 1] > 50   # as the file says
+    moved = Scene.load(tmp_path / "chair.obj", on_floor=True)
+    assert abs(moved.floor_height) < 1e-6 and abs(moved.bounds[0, 2]) < 1e-6
