@@ -1,4 +1,4 @@
-"""Reproduce the shipped wordless pose encoder (interact/text/assets/alignment.safetensors + .json).
+"""Reproduce the shipped wordless pose encoder (interact/text/pose/assets/alignment.safetensors + .json).
 
     .venv/bin/python tools/train_alignment.py                 # full build (defaults below), seeded
     .venv/bin/python tools/train_alignment.py --poses 8000 --steps 160 --hard-steps 60   # a quicker, smaller build

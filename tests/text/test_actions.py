@@ -57,6 +57,17 @@ def touches(prompt, scene="empty_room"):
     ("not touching the face", {("right_hand", "face", True)}),
     ("palms pressed together", {("left_palm", "right_palm", False)}),
     ("hands on the hips", {("left_hand", "left_hip", False), ("right_hand", "right_hip", False)}),
+    ("hand over the mouth", {("right_hand", "mouth", False)}),
+    ("chin resting on the left hand", {("left_hand", "chin", False)}),
+    ("left hand on the neck", {("left_hand", "neck", False)}),
+    ("right hand on the left shoulder", {("right_hand", "left_shoulder", False)}),
+    ("hands on the thighs", {("left_hand", "left_thigh", False), ("right_hand", "right_thigh", False)}),
+    ("left hand touching the right shin", {("left_hand", "right_shin", False)}),
+    ("right hand holding the left foot", {("right_hand", "left_foot", False)}),
+    ("hands behind the back", {("left_hand", "back", False), ("right_hand", "back", False)}),
+    ("right hand on the left hand", {("right_hand", "left_hand", False)}),
+    ("left foot on the right thigh", {("left_foot", "right_thigh", False)}),
+    ("right hand cupping the left ear", {("right_hand", "left_ear", False)}),
 ])
 def test_self_contacts_in_words(prompt, expected):
     assert expected <= touches(prompt), touches(prompt)
