@@ -36,16 +36,18 @@ def preview(result, out_path, size=(560, 480)) -> Path:
     pad = 0.25
     target = np.stack([lo - pad, hi + pad])
     views = clear_views(result.scene, result.vertices, body_azimuth(result.joints))
-    return render_views(meshes, out_path, views=views, size=size, target=target, cut=room_cut(result.scene, target))
+    cut = room_cut(result.scene, target, result.vertices[:: max(1, len(result.vertices) // 300)])
+    return render_views(meshes, out_path, views=views, size=size, target=target, cut=cut)
 
 
-def room_cut(scene, focus) -> dict | None:
+def room_cut(scene, focus, points) -> dict | None:
     """The `cut` of `render_views` for a scene with a room in it (a walk-in mesh), else None: the
-    ceiling and whatever stands between each camera and `focus` go."""
+    ceiling and whatever stands between each camera and the body `points` go."""
     rooms = [o for o in scene.objects if getattr(o, "walk_in", False)]
     if not rooms:
         return None
-    return dict(focus=np.asarray(focus, float), room=rooms[0].mesh().bounds, floor=scene.floor_height)
+    return dict(focus=np.asarray(focus, float), points=np.asarray(points, float), room=rooms[0].mesh().bounds,
+                floor=scene.floor_height)
 
 
 def clear_views(scene, vertices: np.ndarray, front_az: float, n: int = 3) -> list[tuple[float, float]]:

@@ -67,10 +67,11 @@ def render_views(
     target: frame the camera on this bounding box ((2,3) array, or a mesh / list of meshes)
         instead of the union of all meshes. up: "z" (world frame) or "y" (SMPL model frame;
         the meshes are turned +Y up -> +Z up before rendering).
-    cut: cut-away views of a room (see `cutaway`): `room` (its (2,3) bounds), `floor` (z), and
-        `focus` ((2,3) box that must stay in sight, e.g. around a body); each view drops the
-        ceiling and what stands between its camera and the focus (or, without one, the walls
-        nearest the camera). Meshes inside the focus box are never cut.
+    cut: cut-away views of a room: `room` (its (2,3) bounds), `floor` (z), and optionally
+        `points` ((N,3), e.g. body vertices, that must stay in sight) and `focus` ((2,3): meshes
+        inside it are never cut); each view drops the ceiling (`cutaway`) and every face between
+        its camera and the points (`interact.viz.cutaway.occluding_faces`), or, without points,
+        the walls nearest the camera.
     Returns the PNG path.
     """
     items = _normalise(meshes)
@@ -88,24 +89,28 @@ def render_views(
     if cut is None:
         frames = _render(geoms, bbox, views, width, height)
     else:
-        import trimesh
+        from interact.viz.cutaway import occluding_faces
 
         frames = []
-        # big triangles (a wall in two) are split first, so a face is cut where it blocks the view
-        fine = []
-        for mesh, rgb in items:
-            if cut.get("focus") is not None and mesh.area > 1.0:
-                v, f = trimesh.remesh.subdivide_to_size(mesh.vertices, mesh.faces, max_edge=0.3, max_iter=12)
-                mesh = trimesh.Trimesh(v, f, process=False)
-            fine.append((mesh, rgb))
-        items = fine
+        focus, points = cut.get("focus"), cut.get("points")
+        inside = [focus is not None and bool(np.all(m.bounds[0] >= focus[0]) and np.all(m.bounds[1] <= focus[1]))
+                  for m, _ in items]
+        top = None if points is None else float(np.max(np.asarray(points)[:, 2])) + 0.3
         for view in views:
             extrinsic = camera_pose(view, bbox, width, height)
             eye = -extrinsic[:3, :3].T @ extrinsic[:3, 3]
-            kept = [(mesh.submesh([keep], append=True), rgb) if not keep.all() else (mesh, rgb)
-                    for mesh, rgb in items
-                    for keep in [cutaway(mesh, eye, cut.get("focus"), cut.get("room"), cut.get("floor"))]
-                    if keep.any()]
+            cuttable = [i for i, flag in enumerate(inside) if not flag]
+            hidden = ([] if points is None else
+                      occluding_faces([items[i][0] for i in cuttable], eye, np.asarray(points, float)))
+            kept = []
+            for i, (mesh, rgb) in enumerate(items):
+                keep = np.ones(len(mesh.faces), bool)
+                if i in cuttable:
+                    keep = cutaway(mesh, eye, cut.get("room"), cut.get("floor"), top)
+                    if hidden:
+                        keep &= ~hidden[cuttable.index(i)]
+                if keep.any():
+                    kept.append((mesh if keep.all() else mesh.submesh([keep], append=True), rgb))
             frames += _render([_to_open3d(mesh, rgb, up) for mesh, rgb in kept], bbox, [view], width, height)
     picture = np.concatenate(frames, axis=1)
     out_path = Path(out_path)
@@ -114,30 +119,20 @@ def render_views(
     return out_path
 
 
-def cutaway(mesh, eye, focus=None, room=None, floor=None) -> np.ndarray:
-    """Which faces of `mesh` (world, +Z up) to keep for a camera at `eye` (3,): the mask drops
-    - the ceiling: faces higher than 1.9 m above the `floor` and above the `focus` box's top;
-    - with a `focus` box: faces in the cone from the eye to the box (those inside it stay);
-    - without one, in a `room` ((2,3) bounds): upright faces in the outer 30% of the room on the
-      sides that face the eye (its walls there).
-    The viewer can call this per camera move to hide what stands in the way."""
+def cutaway(mesh, eye, room=None, floor=None, top=None) -> np.ndarray:
+    """Which faces of `mesh` (world, +Z up) to keep for a camera at `eye` (3,) in a room (`room`:
+    its (2,3) bounds, `floor`: z): the ceiling goes (faces higher than 1.9 m above the floor and
+    above `top`), and, when nothing says what must stay in sight, the upright faces in the outer
+    30% of the room on the sides that face the eye (its walls there). What hides a body is found
+    by rays instead (`interact.viz.cutaway.occluding_faces`)."""
     c = mesh.triangles_center
     keep = np.ones(len(c), bool)
-    top = -np.inf if focus is None else float(np.asarray(focus)[1, 2]) + 0.3
-    if floor is not None or room is not None:
-        base = float(floor) if floor is not None else float(np.asarray(room)[0, 2])
-        keep &= c[:, 2] <= max(base + 1.9, top)
-    if focus is not None:
-        lo, hi = np.asarray(focus, float)
-        centre, radius = (lo + hi) / 2, float(np.linalg.norm(hi - lo)) / 2
-        v = centre - eye
-        t = (c - eye) @ v / max(v @ v, 1e-12)
-        perp = np.linalg.norm(c - eye - t[:, None] * v, axis=1)
-        inside = np.all((c >= lo - 0.05) & (c <= hi + 0.05), axis=1)
-        ground = c[:, 2] < (float(floor) if floor is not None else lo[2]) + 0.05   # the floor hides nothing
-        keep &= ~((t > 0) & (t < 1) & (perp < radius * t + 0.05) & ~inside & ~ground)
-    elif room is not None:
-        lo, hi = np.asarray(room, float)
+    if room is None:
+        return keep
+    lo, hi = np.asarray(room, float)
+    base = float(floor) if floor is not None else float(lo[2])
+    keep &= c[:, 2] <= max(base + 1.9, -np.inf if top is None else top)
+    if top is None:
         mid, half = (lo + hi) / 2, (hi - lo) / 2
         look = (eye - mid)[:2]
         upright = np.abs(mesh.face_normals[:, 2]) < 0.3
