@@ -49,12 +49,15 @@ def guess_up(path: Path | None) -> tuple[str, str]:
 
 
 def guess_scale(mesh: trimesh.Trimesh) -> tuple[float, str]:
-    """(factor to metres, unit) from the size: a thing people use stands 0.3-30 m tall, so a mesh
-    300 or more units tall is in millimetres, 30 or more in centimetres."""
-    h = float(mesh.extents[2]) if len(mesh.vertices) else 0.0
+    """(factor to metres, unit) from the size: things people use stand 0.3-3 m tall and rooms or
+    grounds up to 50 m, so a mesh 300 or more units tall is in millimetres, 50 or more in
+    centimetres, and 30-50 in centimetres only when it is not much wider than tall (a 40 cm
+    stool, not a 40 m temple ground)."""
+    ext = np.asarray(mesh.extents, float) if len(mesh.vertices) else np.zeros(3)
+    h = float(ext[2])
     if h >= 300:
         return 0.001, "millimetres"
-    if h >= 30:
+    if h >= 50 or (h >= 30 and max(ext[0], ext[1]) < 3 * h):
         return 0.01, "centimetres"
     return 1.0, "m"
 
