@@ -109,11 +109,17 @@ class ResultFolder:
         return sorted({r["object_part"] for r in self.intent.get("relations", [])} & set(self.scene.part_names()))
 
     @property
+    def self_contacts(self) -> list[dict]:
+        """Checked body-to-body contacts (body_part, surface, apart) of the prompt."""
+        rows = (self.report.get("checks") or {}).get("self_contacts") or []
+        return [{k: r.get(k) for k in ("body_part", "surface", "apart")} for r in rows]
+
+    @property
     def rows(self) -> list[dict]:
         """The best body's saved verification, as `interact.eval.checks` reads a result's rows."""
         checks = self.report.get("checks") or {}
         return [dict(self.report.get("metrics") or {}, relations=checks.get("relations", []),
-                     posecodes=checks.get("posecodes", []))]
+                     posecodes=checks.get("posecodes", []), self_contacts=checks.get("self_contacts", []))]
 
     @property
     def count(self) -> int:

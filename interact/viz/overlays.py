@@ -10,6 +10,7 @@ HEAT_SCALE = 0.03          # metres of depth that reach full red
 BODY_RGB = (0.90, 0.55, 0.35)
 BODY_GREY = (0.80, 0.80, 0.80)     # the body under the heat map
 CONTACT_RGB = (0.10, 0.78, 0.22)
+SELF_CONTACT_RGB = (0.62, 0.20, 0.80)   # body touching body (a hand on the forehead)
 PART_RGB = (0.35, 0.65, 0.95)      # requested object parts
 SCENE_RGB = (0.72, 0.72, 0.75)
 FLOOR_RGB = (0.86, 0.86, 0.86)

@@ -58,3 +58,28 @@ def format_title(s: dict, prompt: str) -> str:
     bits.append(f"non-collision {s['non_collision']:.3f}")
     bits.append(f"pen {100 * s['penetration_max']:.1f} cm")
     return "interact view - " + (f"{prompt} - " if prompt else "") + " | ".join(bits)
+
+
+def self_touching(data: ResultFolder, vertices: np.ndarray) -> np.ndarray:
+    """(V,) bool: the body vertices of the prompt's body-to-body contacts (a hand on the forehead)
+    that lie within `CONTACT_RADIUS` of the other surface, on the posed `vertices`."""
+    from scipy.spatial import cKDTree
+
+    from interact.body.parts_vocab import sided
+    from interact.body.self_contact import surface
+
+    mask = np.zeros(len(vertices), bool)
+    parts = data.body.parts
+    for c in data.self_contacts:
+        if c.get("apart"):
+            continue
+        b = surface(data.body, c["surface"])
+        for side in sided(c["body_part"]):
+            a = np.asarray(parts.get(side, []))
+            if not len(a) or not len(b):
+                continue
+            near_a = cKDTree(vertices[b]).query(vertices[a], distance_upper_bound=CONTACT_RADIUS)[0] <= CONTACT_RADIUS
+            near_b = cKDTree(vertices[a]).query(vertices[b], distance_upper_bound=CONTACT_RADIUS)[0] <= CONTACT_RADIUS
+            mask[a[near_a]] = True
+            mask[b[near_b]] = True
+    return mask

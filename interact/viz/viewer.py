@@ -23,17 +23,18 @@ import numpy as np
 from interact.errors import InteractError
 from interact.result import ResultFolder
 from interact.viz.overlays import (BACKGROUND, BODY_RGB, BONE_RGB, CONTACT_RGB, FLOOR_PARTS_RGB, FLOOR_RGB, FOV_DEG,
-                                   HEAT_SCALE, JOINT_RGB, PALETTE, PART_RGB, SCENE_RGB, colour_name, direction,
-                                   flat_mesh, floor_patch, frame_points, heat_colours, joint_balls, skeleton,
-                                   wireframe)
+                                   HEAT_SCALE, JOINT_RGB, PALETTE, PART_RGB, SCENE_RGB, SELF_CONTACT_RGB, colour_name,
+                                   direction, flat_mesh, floor_patch, frame_points, heat_colours, joint_balls,
+                                   skeleton, wireframe)
 from interact.viz.cutaway import eye_of, occluding_faces
-from interact.viz.scores import CONTACT_RADIUS, candidate_scores, format_scores, format_title
+from interact.viz.scores import CONTACT_RADIUS, candidate_scores, format_scores, format_title, self_touching
 
 
 KEYS = (
     ("n", "next candidate (in rank order; scores in the title and here)"),
     ("p", "previous candidate"),
-    ("c", "contacts: body vertices within 2 cm of an object (green), requested object parts (blue)"),
+    ("c", "contacts: body vertices within 2 cm of an object (green), requested object parts (blue),\n"
+          "     the prompt's body-to-body contacts where they touch (purple)"),
     ("x", "penetration heat map: body vertices inside anything, yellow -> red by depth (red >= 3 cm);\n"
           "     the scene turns to wireframe so what is inside it shows"),
     ("k", "skeleton: joints and bones (the body turns to sparse points)"),
@@ -271,7 +272,9 @@ class Viewer:
         if self.show_contacts:
             parts = ", ".join(self.data.requested_parts) or "none named"
             self._say(f"contacts on: {self.scores['contact_vertices']} body vertices within "
-                      f"{100 * CONTACT_RADIUS:.0f} cm of an object; requested parts: {parts}")
+                      f"{100 * CONTACT_RADIUS:.0f} cm of an object; requested parts: {parts}"
+                      + (f"; {int(self._self_touch.sum())} vertices touching the body itself (purple)"
+                         if self.data.self_contacts else ""))
         else:
             self._say("contacts off")
 
@@ -362,6 +365,7 @@ class Viewer:
         sdf = self.data.scene.sdf(verts)
         self.scores = candidate_scores(self.data, self.current, verts, sdf)
         self._contact = sdf <= CONTACT_RADIUS
+        self._self_touch = self_touching(self.data, verts)
         self._depth = np.maximum(-sdf, 0.0)
         self._recolour()
         if self.show_skeleton:
@@ -380,6 +384,7 @@ class Viewer:
         colours = np.tile(np.asarray(BODY_RGB, np.float64), (n, 1))
         if self.show_contacts:
             colours[self._contact] = CONTACT_RGB
+            colours[self._self_touch] = SELF_CONTACT_RGB
         return colours
 
     def _recolour(self) -> None:

@@ -32,3 +32,4 @@ def test_eye_of_a_framing_is_where_it_looks_from():
     eye = eye_of(E)
     assert eye[1] < -1.0 and abs(eye[0]) < 1e-9                                # in front (-Y), on the body's axis
     np.testing.assert_allclose((E @ np.append(eye, 1.0))[:3], 0.0, atol=1e-9)
+
