@@ -55,6 +55,17 @@ class MotionFolder:
         return out
 
     @property
+    def self_contacts(self) -> list[dict]:
+        """Body-to-body contacts (body_part, surface, apart) the steps' key states check."""
+        out = []
+        for s in self.report.get("steps", []):
+            for r in ((s.get("key_state") or {}).get("on_frame") or {}).get("self_contacts", []):
+                row = {k: r.get(k) for k in ("body_part", "surface", "apart")}
+                if row not in out:
+                    out.append(row)
+        return out
+
+    @property
     def requested_parts(self) -> list[str]:
         return sorted({r["object_part"] for r in self.relations} & set(self.scene.part_names()))
 

@@ -38,6 +38,8 @@ class State:
 class Kinematics:
     """Forward kinematics of one body of fixed shape (numpy in, numpy out) for placing states."""
 
+    floor_z: float | None = None        # the scene's floor, when a planner sets it
+
     def __init__(self, body):
         self.body = body
         self.shaped = body.shaped()
@@ -182,25 +184,38 @@ class Optimised:
     intents: dict = field(default_factory=dict)
 
     def state(self, prompt: str, object_name: str | None) -> State:
+        """The optimised state for `prompt`; a state that fails its checks is optimised once more
+        with the next seed and the better of the two kept (more checks, then less penetration)."""
         if prompt not in self.cache:
             import time
 
-            from interact.optim.run import optimise
-
             t0 = time.perf_counter()
-            r = optimise(prompt, self.scene, body=self.body, config=self.config, seed=self.seed)
-            self.intents[prompt] = r.intent
-            params = {k: np.asarray(v[0], np.float32) for k, v in r.params.items() if k in POSE_KEYS}
-            b = r.best
-            support = next((rel["object_part"] for rel in b["relations"] if rel["kind"] == "on"), None)
-            on_floor = support is None or self.scene.owner(support).type == "floor"
-            checks = {"passed": b["checks_passed"], "total": b["checks_total"], "relations": b["relations"],
-                      "posecodes": b["posecodes"], "penetration_max": b["penetration_max"],
-                      "non_collision": b["non_collision"]}
-            self.cache[prompt] = State(params, posture=r.intent.posture or "standing", label=prompt,
-                                       object=None if on_floor else (object_name or self.scene.owner(support).name),
-                                       checks=checks, seconds=time.perf_counter() - t0)
+            best = None
+            for seed in (self.seed, self.seed + 1):
+                cand = self._run(prompt, object_name, seed)
+                if best is None or (cand.checks["passed"] - cand.checks["total"], -cand.checks["penetration_max"]) > \
+                        (best.checks["passed"] - best.checks["total"], -best.checks["penetration_max"]):
+                    best = cand
+                if best.checks["passed"] == best.checks["total"] and best.checks["penetration_max"] < 0.02:
+                    break
+            best.seconds = time.perf_counter() - t0
+            self.cache[prompt] = best
         return self.cache[prompt].copy()
+
+    def _run(self, prompt: str, object_name: str | None, seed: int) -> State:
+        from interact.optim.run import optimise
+
+        r = optimise(prompt, self.scene, body=self.body, config=self.config, seed=seed)
+        self.intents[prompt] = r.intent
+        params = {k: np.asarray(v[0], np.float32) for k, v in r.params.items() if k in POSE_KEYS}
+        b = r.best
+        support = next((rel["object_part"] for rel in b["relations"] if rel["kind"] == "on"), None)
+        on_floor = support is None or self.scene.owner(support).type == "floor"
+        checks = {"passed": b["checks_passed"], "total": b["checks_total"], "relations": b["relations"],
+                  "posecodes": b["posecodes"], "penetration_max": b["penetration_max"],
+                  "non_collision": b["non_collision"], "seed": seed}
+        return State(params, posture=r.intent.posture or "standing", label=prompt,
+                     object=None if on_floor else (object_name or self.scene.owner(support).name), checks=checks)
 
     def verify(self, prompt: str, params: dict) -> dict:
         """The optimiser's checks (relations, posecodes, non-collision) of `params` for `prompt`."""
@@ -213,5 +228,5 @@ class Optimised:
             out = self.body(**batch)
         row = verify_candidates(problem, out.vertices, out.joints, {}, torch.zeros(1))[0]
         return {"passed": row["checks_passed"], "total": row["checks_total"], "relations": row["relations"],
-                "posecodes": row["posecodes"], "penetration_max": row["penetration_max"],
-                "non_collision": row["non_collision"]}
+                "posecodes": row["posecodes"], "self_contacts": row.get("self_contacts", []),
+                "penetration_max": row["penetration_max"], "non_collision": row["non_collision"]}

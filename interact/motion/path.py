@@ -41,6 +41,28 @@ class FloorMap:
             self._clearance = distance_transform_edt(self.free) * self.cell
         return self._clearance
 
+    @property
+    def main(self) -> np.ndarray:
+        """(nx, ny) bool: the largest connected region of free cells (where walks can go)."""
+        if getattr(self, "_main", None) is None:
+            from scipy.ndimage import label
+
+            lab, n = label(self.free, structure=np.ones((3, 3)))
+            sizes = np.bincount(lab.ravel())[1:] if n else np.zeros(0)
+            self._main = lab == (1 + int(np.argmax(sizes))) if n else self.free.copy()
+        return self._main
+
+    def in_main(self, xy) -> bool:
+        i, j = self.index(xy)
+        return bool(self.main[i, j]) and self.is_free(np.asarray(xy))[0]
+
+    def nearest_main(self, xy) -> np.ndarray:
+        """The cell centre of the main free region closest to `xy`."""
+        pts = self.point(np.argwhere(self.main))
+        if len(pts) == 0:
+            raise InteractError("the scene has no free floor to walk on")
+        return pts[np.argmin(np.linalg.norm(pts - np.asarray(xy)[None], axis=1))]
+
     def clearance_at(self, xy: np.ndarray) -> np.ndarray:
         xy = np.atleast_2d(xy)
         idx = np.clip(np.round((xy - self.origin) / self.cell).astype(int), 0, np.array(self.free.shape) - 1)
@@ -126,8 +148,8 @@ def plan(fm: FloorMap, start, goal) -> np.ndarray:
     """Shortest 8-connected path (M, 2) from `start` to `goal` over free cells, cut short along
     clear lines and rounded at corners. Start and goal snap to the nearest free cell."""
     start, goal = np.asarray(start, float), np.asarray(goal, float)
-    s = fm.index(start if fm.is_free(start)[0] else fm.nearest_free(start))
-    g = fm.index(goal if fm.is_free(goal)[0] else fm.nearest_free(goal))
+    s = fm.index(start if fm.in_main(start) else fm.nearest_main(start))
+    g = fm.index(goal if fm.in_main(goal) else fm.nearest_main(goal))
     free, h = fm.free, fm.height
     # prefer paths with room to spare: a step within MARGIN of an obstacle costs up to 3x
     penalty = 1.0 + 2.0 * np.clip(1.0 - fm.clearance / MARGIN, 0.0, 1.0)
@@ -158,7 +180,7 @@ def plan(fm: FloorMap, start, goal) -> np.ndarray:
         cells.append(came[cells[-1]])
     pts = fm.point(np.array(cells[::-1]))
     pts = _shortcut(fm, pts)
-    pts[0], pts[-1] = (start if fm.is_free(start)[0] else pts[0]), (goal if fm.is_free(goal)[0] else pts[-1])
+    pts[0], pts[-1] = (start if fm.in_main(start) else pts[0]), (goal if fm.in_main(goal) else pts[-1])
     return _round_corners(pts)
 
 

@@ -13,10 +13,11 @@ from scipy.spatial.transform import Rotation, Slerp
 
 from interact.motion import gait, path
 from interact.motion.keystates import (POSE_KEYS, J, Kinematics, Optimised, State, anchor, check_pose, feet_xy,
-                                       heading, table_pose)
+                                       heading, moved, table_pose)
 
 FEET = (("left", "left_ankle", "left_foot"), ("right", "right_ankle", "right_foot"))
 ON_GROUND = 0.03      # a foot this close to its support bears weight in a key state
+ROOM = 0.5            # metres of free floor around where a motion starts standing (arms and lunges need it)
 
 
 @dataclass
@@ -125,9 +126,24 @@ class Timeline:
             shift = want[None] - j[:, ids].mean(1)
             wb = np.clip((u - 0.85) / 0.15, 0, 1)[:, None]      # and land exactly on b at the end
             frames["transl"] = frames["transl"] + (1 - wb) * shift
+        self._above_floor(frames)
         pin = np.zeros(n)
         pin[-1] = pin_end
         return self.add(frames, np.repeat(planted[None], n, 0), pin=pin)
+
+    def _above_floor(self, frames: dict) -> None:
+        """Raise frames whose lowest vertex dips below the floor (an interpolated bend can)."""
+        floor = self.k.floor_z
+        if floor is None:
+            return
+        import torch
+
+        ids = self.k.body.even_subset(500)
+        batch = {k: torch.as_tensor(np.asarray(frames[k]), dtype=torch.float32) for k in frames if k in self.k.dims}
+        with torch.no_grad():
+            low = self.k.body.shaped(vertex_ids=ids)(**batch).vertices[..., 2].min(1).values.numpy()
+        frames["transl"] = frames["transl"].copy()
+        frames["transl"][:, 2] += np.maximum(floor - low, 0.0)
 
 
 def slerp_rotvecs(ra: np.ndarray, rb: np.ndarray, w: np.ndarray) -> np.ndarray:
@@ -145,6 +161,7 @@ class Planner:
     def __init__(self, scene, body, fps: int, config=None, seed: int = 0):
         self.scene, self.body, self.fps = scene, body, fps
         self.k = Kinematics(body)
+        self.k.floor_z = scene.floor_height
         self.fm = path.floor_map(scene)
         self.opt = Optimised(scene, body, config, seed)
         self.tl = Timeline(self.k, self.fm, fps)
@@ -192,7 +209,16 @@ class Planner:
                         break
         if verb is not None and _table()[verb]["kind"] == "state":
             return self.key_state(first, verb)
-        return self.opt.state("standing", None)
+        s = self.opt.state("standing", None)
+        xy = feet_xy(self.k, s.params)
+        if not self.fm.in_main(xy) or self.fm.clearance_at(xy)[0] < ROOM:
+            # behind a wall (walks could not leave), or too near one to wave an arm: the nearest roomy spot
+            ij = np.argwhere(self.fm.main & (self.fm.clearance >= ROOM))
+            if len(ij) == 0:
+                ij = np.argwhere(self.fm.main)
+            pts = self.fm.point(ij)
+            s = anchor(self.k, s, pts[np.argmin(np.linalg.norm(pts - xy, axis=1))], heading(self.k.joints(s.params)))
+        return self.place_upright(s, s.params)    # and clear of walls and objects
 
     # -- building ----------------------------------------------------------------------------
 
@@ -219,19 +245,33 @@ class Planner:
     def standing_here(self) -> State:
         """The optimiser's standing state moved to where the body's feet are now."""
         cur = self.tl.last()
-        xy, h = self.stand_spot(cur)
         s = self.opt.state("standing", None)
-        return anchor(self.k, s, xy, h)
+        return self.place_upright(s, cur)
 
-    def stand_spot(self, params: dict) -> tuple[np.ndarray, float]:
+    def place_upright(self, state: State, params: dict) -> State:
+        """A floor state moved to where the body in `params` would stand up (its feet; a lying
+        body just behind them), facing its way; the nearest spot where the state touches nothing
+        but its support (searched on rings up to 0.8 m)."""
         j = self.k.joints(params)
         h = heading(j)
         xy = feet_xy(self.k, params)
-        if abs(j[J["neck"], 2] - j[J["pelvis"], 2]) < 0.3:        # lying: stand up at the feet
+        if self._lying(params):
             xy = xy - 0.3 * np.array([math.cos(h), math.sin(h)])
-        if not self.fm.is_free(xy)[0]:
-            xy = self.fm.nearest_free(xy)
-        return xy, h
+        placed = anchor(self.k, state, xy, h)
+        _, v = self.k.forward(placed.params, vertices=True)
+        v = v[self.k.body.even_subset(600)]
+        offsets = [np.zeros(2)] + [r * np.array([math.cos(a), math.sin(a)]) for r in np.arange(0.1, 0.81, 0.1)
+                                   for a in np.linspace(0, 2 * math.pi, 16, endpoint=False)]
+        offsets = np.array(offsets)
+        import torch
+
+        grid = self.scene.sdf_grid()
+        pts = v[None] + np.column_stack([offsets, np.zeros(len(offsets))])[:, None]
+        with torch.no_grad():
+            d = grid(torch.as_tensor(pts, dtype=torch.float32)).numpy().min(1)
+        ok = d > -0.002
+        best = int(np.argmax(ok)) if ok.any() else int(np.argmax(d))
+        return moved(self.k, placed, 0.0, np.array([*offsets[best], 0.0]))
 
     def locomotion(self, i: int, step, nxt) -> None:
         cur = self.tl.last()
@@ -253,16 +293,18 @@ class Planner:
                 target = self.key_state(nxt)
                 tj = self.k.joints(target.params)
                 tf = np.stack([tj[J["left_ankle"], :2], tj[J["right_ankle"], :2]])
-                if self.tl.grounded(target.params).all():
+                if self.tl.grounded(target.params).all() and self._level(xy0, tf):
                     final_feet, final_h = tf, heading(tj)
                     goal = tf.mean(0)
                 else:
-                    goal = self.fm.nearest_free(tf.mean(0))
+                    goal = self.fm.nearest_main(tf.mean(0))
             elif step.entry.get("climb"):
                 goal = self._top_of(step.object)
             if goal is None:
                 goal = self._front_of(step.object)
             route = path.plan(self.fm, xy0, goal)
+        if _length(route) < 0.15:          # already there
+            return
         hands = {key: cur[key] for key in ("left_hand_pose", "right_hand_pose") if key in cur}
         w = gait.walk(self.k, self.fm, route, step.entry, self.fps, h0, final_feet, final_h, hands,
                       start_feet=self.tl.last_feet()[1])
@@ -291,6 +333,10 @@ class Planner:
                     part[key][t] = slerp_rotvecs(a, part[key][t].reshape(-1, 3), np.array([w[t]]))[0].reshape(-1)
         part["transl"][:n] = cur["transl"] + w[:, None] * (part["transl"][:n] - cur["transl"])
 
+    def _level(self, xy, feet: np.ndarray) -> bool:
+        """The feet `feet` (2, 2) stand at the height of the floor at `xy` (a walk can end on them)."""
+        return bool(np.abs(self.fm.height_at(feet) - self.fm.height_at(np.asarray(xy))[0]).max() < 0.05)
+
     def _upright(self, params: dict) -> bool:
         j = self.k.joints(params)
         up = j[J["neck"]] - j[J["pelvis"]]
@@ -303,7 +349,7 @@ class Planner:
         f = np.asarray(o.front, float)[:2]
         f = f / max(np.linalg.norm(f), 1e-6)
         half = 0.5 * (mesh.bounds[1, :2] - mesh.bounds[0, :2])
-        return self.fm.nearest_free(mesh.centroid[:2] + f * (abs(f @ half) + 0.45))
+        return self.fm.nearest_main(mesh.centroid[:2] + f * (abs(f @ half) + 0.45))
 
     def _top_of(self, obj: str | None) -> np.ndarray | None:
         """The highest free floor cell on an object (the top of the stairs)."""
@@ -323,27 +369,18 @@ class Planner:
         cur = self.tl.last()
         if target is None:
             target = self.key_state(step)
+            bed = self.state.object if self.state is not None and self._lying(cur) else None
+            if bed and self._lying(cur) and not self._lying(target.params):     # off a bed: sit up on its edge first
+                self.to_state(i, step, target=self._sitting_on(bed), label=f"sit up on the {bed}")
+                cur = self.tl.last()
             if step.verb == "stand_up" or target.object is None:   # a floor state: where the body is
-                xy, h = self.stand_spot(cur)
-                target = anchor(self.k, target, xy, h)
+                target = self.place_upright(target, cur)
             else:
-                tj = self.k.joints(target.params)
-                approach = self.fm.nearest_free(feet_xy(self.k, target.params))
-                if np.linalg.norm(approach - feet_xy(self.k, cur)) > 0.5 and self._upright(cur):
-                    route = path.plan(self.fm, feet_xy(self.k, cur), approach)
-                    hands = {key: cur[key] for key in ("left_hand_pose", "right_hand_pose") if key in cur}
-                    final = None
-                    tf = np.stack([tj[J["left_ankle"], :2], tj[J["right_ankle"], :2]])
-                    if self.tl.grounded(target.params).all():
-                        final = tf
-                    w = gait.walk(self.k, self.fm, route, _table()["walk"], self.fps, heading(self.k.joints(cur)),
-                                  final, heading(tj) if final is not None else None, hands,
-                                  start_feet=self.tl.last_feet()[1])
-                    start, end = self.tl.add(w.frames, w.planted, w.ankle, w.toe)
-                    self._blend_in(start, cur)
-                    self.tl.segments.append(Segment(i, "walk", "locomotion", start, end, f"walk to {step.object}",
-                                                    path=route, info={"implied": True}))
+                if self._lying(target.params) and self._upright(cur):        # onto a bed: sit on its edge first
+                    self.to_state(i, step, target=self._sitting_on(target.object), label=f"sit on the {target.object}")
                     cur = self.tl.last()
+                self._approach(i, step, target)
+                cur = self.tl.last()
         planted, xy = self.tl.last_feet()
         planted &= self.tl.grounded(target.params)
         jb = self.k.joints(target.params)
@@ -369,6 +406,32 @@ class Planner:
                                         keys=[(end - 1, None, target)], info={"prompt": target.label}))
         self.state = target
 
+    def _sitting_on(self, obj: str) -> State:
+        return self.opt.state(f"sitting on the {obj.replace('_', ' ')}", obj)
+
+    def _approach(self, i: int, step, target: State) -> None:
+        """Walk to where `target` (a state on an object) is reached from, if the body is upright
+        and more than half a metre away; the last footsteps on its feet when they stand on the floor."""
+        cur = self.tl.last()
+        tj = self.k.joints(target.params)
+        approach = self.fm.nearest_main(feet_xy(self.k, target.params))
+        if np.linalg.norm(approach - feet_xy(self.k, cur)) <= 0.5 or not self._upright(cur):
+            return
+        route = path.plan(self.fm, feet_xy(self.k, cur), approach)
+        if _length(route) < 0.15:
+            return
+        hands = {key: cur[key] for key in ("left_hand_pose", "right_hand_pose") if key in cur}
+        final = None
+        tf = np.stack([tj[J["left_ankle"], :2], tj[J["right_ankle"], :2]])
+        if self.tl.grounded(target.params).all() and self._level(feet_xy(self.k, cur), tf):
+            final = tf
+        w = gait.walk(self.k, self.fm, route, _table()["walk"], self.fps, heading(self.k.joints(cur)),
+                      final, heading(tj) if final is not None else None, hands, start_feet=self.tl.last_feet()[1])
+        start, end = self.tl.add(w.frames, w.planted, w.ankle, w.toe)
+        self._blend_in(start, cur)
+        self.tl.segments.append(Segment(i, "walk", "locomotion", start, end, f"walk to {step.object}",
+                                        path=route, info={"implied": True}))
+
     def _vias(self, a: dict, b: dict) -> list[dict]:
         """Poses between a lying and an upright state: sitting on the floor, then squatting on the
         upright state's feet (reversed when lying down). Empty for other pairs."""
@@ -377,6 +440,9 @@ class Planner:
         lying_a, lying_b = (self._lying(a), self._lying(b))
         if lying_a == lying_b or not (self._upright(a) or self._upright(b)):
             return []
+        lie = a if lying_a else b
+        if self.fm.height_at(self.k.joints(lie)[None, 0, :2])[0] > (self.scene.floor_height or 0.0) + 0.1:
+            return []                   # lying on furniture: the body sits on its edge instead
         lie, up = (a, b) if lying_a else (b, a)
         h = heading(self.k.joints(up))
         ju, jl = self.k.joints(up), self.k.joints(lie)
