@@ -101,7 +101,8 @@ def _cmd_sdf(args) -> int:
     print(f"{scene.name}: {grid} in {time.perf_counter() - t:.2f} s")
     for st in scene.sdf_stats:
         print(f"  {st['target']}: {st['shape']} at {st['voxel'] * 100:.2f} cm, "
-              f"inside by {st.get('inside', 'closed')}, {'cache hit' if st['cached'] else 'built'} in {st['seconds']:.2f} s")
+              f"inside by {st.get('inside', 'closed')}, {'cache hit' if st['cached'] else 'built'} "
+              f"in {st['seconds']:.2f} s")
     return 0
 
 

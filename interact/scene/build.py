@@ -12,8 +12,8 @@ import trimesh
 
 from interact.errors import InteractError
 from interact.scene.affordance import CONTACT_KINDS, POSTURES, Affordance, Contact
-from interact.scene.meshes import (check_mesh_path, clean, gltf_nodes, guess_scale, guess_up, load_mesh, node_mesh,
-                                   to_solids, up_rotation, walk_in)
+from interact.scene.meshes import (UP_AXES, check_mesh_path, clean, gltf_nodes, guess_scale, guess_up, load_mesh,
+                                   node_mesh, to_solids, up_rotation, walk_in)
 from interact.scene.sdf import DEFAULT_VOXEL, Solid
 from interact.scene.spec import LDict, line_of, where
 
@@ -171,7 +171,8 @@ def build_object(raw, path, base, TYPES, taken, pending=None) -> SceneObject:
             front_local = facing_local = m["facing"]
         analytic, source = None, str(raw.get("mesh")) if raw.get("mesh") else None
         extra = dict(body=m["body"], inside=m["inside"], classes=m["classes"], notes=m["notes"], walk_in=m["walk_in"],
-                     fronts={k: (np.round(R @ a, 12) + 0.0, np.round(R @ b, 12) + 0.0) for k, (a, b) in m["fronts"].items()},
+                     fronts={k: (np.round(R @ a, 12) + 0.0, np.round(R @ b, 12) + 0.0)
+                             for k, (a, b) in m["fronts"].items()},
                      floor=None if m["floor"] is None else float(m["floor"] + position[2]))
     affs += _user_affordances(raw, name, path, solids, pending)
 
@@ -317,6 +318,9 @@ def placement(raw, mesh: trimesh.Trimesh, main: Path | None, name: str, path) ->
         if up != "z":
             notes.append(f"{name}: read as {up.upper()}-up ({why}); turned to +Z up (give --up z / `up: z` if it "
                          "now lies on its side)")
+    if str(up).lower() not in UP_AXES:
+        raise InteractError(f"{where(path, raw, 'up')}: up axis {up!r} is not one of {', '.join(UP_AXES)} or auto "
+                            "(--up / `up:`)")
     R = up_rotation(str(up))
     m = mesh.copy()
     m.apply_transform(R)

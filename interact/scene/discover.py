@@ -474,7 +474,8 @@ def _seat_affordances(key: str, cls: str, extra: dict, numbered: bool) -> list[A
     out.append(_aff(_act("sit", key, numbered), [("buttocks", key, "on")], "sitting",
                     ["sitting on the {n}", "sit on the {n}", "seated on the {n}", "sitting in the {n}"], nouns))
     if "backrest" in extra:
-        out.append(_aff(_act("sit_back", key, numbered), [("buttocks", key, "on"), ("back", extra["backrest"], "against")],
+        contacts = [("buttocks", key, "on"), ("back", extra["backrest"], "against")]
+        out.append(_aff(_act("sit_back", key, numbered), contacts,
                         "sitting", ["leaning back in the {n}", "sitting back in the {n}", "curled up in the {n}",
                                     "sitting with the back against the backrest of the {n}"], nouns))
     if cls in ("sofa", "bench"):

@@ -30,6 +30,8 @@ from pathlib import Path
 import numpy as np
 import trimesh
 
+from interact import io
+
 SDF_VERSION = 1
 DEFAULT_VOXEL = 0.01       # metres
 DEFAULT_MARGIN = 0.10      # metres of empty space kept around an object's grid
@@ -95,9 +97,7 @@ class VoxelGrid:
 
 def cache_dir() -> Path:
     """Where grids are cached: `$INTERACT_CACHE_DIR/sdf`, default `~/.cache/interact/sdf`."""
-    root = os.environ.get("INTERACT_CACHE_DIR")
-    base = Path(root).expanduser() if root else Path.home() / ".cache" / "interact"
-    return base / "sdf"
+    return io.cache_dir("sdf")
 
 
 def solids_key(solids: list[Solid], **settings) -> str:

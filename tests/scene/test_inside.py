@@ -38,7 +38,8 @@ def _faulty(kind: str) -> trimesh.Trimesh:
     raise ValueError(kind)
 
 
-@pytest.mark.parametrize("kind,method", [("soup", "closed"), ("open_soup", "winding"), ("flipped", "closed"), ("duplicated", "closed"),
+@pytest.mark.parametrize("kind,method", [("soup", "closed"), ("open_soup", "winding"), ("flipped", "closed"),
+                                         ("duplicated", "closed"),
                                          ("open", "winding"), ("mixed", "winding")])
 def test_faulty_furniture_keeps_its_inside(tmp_path, kind, method):
     path = tmp_path / f"{kind}.ply"
