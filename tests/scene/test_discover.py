@@ -52,6 +52,10 @@ def test_armchair_sofa_and_bed_from_their_shapes(tmp_path):
     s = Scene.load(tmp_path / "sofa.ply")
     rels = {(r.body_part, r.object_part) for r in parse("lying on the couch", s).relations}
     assert ("back", "sofa.seat") in rels
+    s = Scene.load(tmp_path / "armchair.ply")
+    intent = parse("curled up in the round armchair", s)
+    assert ("buttocks", "armchair.seat") in {(r.body_part, r.object_part) for r in intent.relations}
+    assert not any("armchair" in w for w in intent.warnings)
 
 
 def test_prox_scan_gets_the_same_discovery(room, tmp_path):
