@@ -267,12 +267,12 @@ def _mesh_parts(raw, name, path, base) -> dict:
                walk_in=False)
     discover_ok = raw.get("discover", not parts and not raw.get("affordances"))
     if discover_ok and list(meshes) == ["mesh"]:
-        from interact.scene.discover import discover
+        from interact.scene.discover import cached_discover
 
         whole = clean(meshes["mesh"])
         out["walk_in"] = walk_in(whole)
         body, out["inside"] = to_solids(whole, label, inside)
-        found = discover(whole, out["walk_in"])
+        found = cached_discover(whole, out["walk_in"])
         solids, rest = {}, np.ones(len(whole.faces), bool)
         for k, faces in found.parts.items():
             rest[faces] = False

@@ -87,6 +87,59 @@ class Discovery:
         return found + (f"; floor at z = {self.floor:.3f}" if self.floor is not None else "")
 
 
+DISCOVERY_VERSION = 1
+
+
+def cached_discover(mesh: trimesh.Trimesh, walk_in: bool) -> Discovery:
+    """`discover` through a disk cache keyed by the mesh's content (beside the SDF cache)."""
+    import hashlib
+    import json
+    import os
+    import tempfile
+
+    from interact.scene.sdf import cache_dir
+
+    h = hashlib.sha256(f"discover-v{DISCOVERY_VERSION}-{walk_in}".encode())
+    h.update(np.round(np.asarray(mesh.vertices, np.float64) * 1e6).astype(np.int64).tobytes())
+    h.update(np.asarray(mesh.faces, np.int64).tobytes())
+    path = cache_dir().parent / "discover" / f"{h.hexdigest()[:40]}.npz"
+    if path.exists():
+        try:
+            with np.load(path) as z:
+                return _from_arrays(z)
+        except (OSError, ValueError, KeyError):
+            pass   # a damaged cache file: discover again
+    found = discover(mesh, walk_in)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".tmp.npz")
+    os.close(fd)
+    meta = dict(classes=found.classes, floor=found.floor, walk_in=found.walk_in,
+                facing=None if found.facing is None else found.facing.tolist(),
+                normals={k: None if v is None else np.asarray(v).tolist() for k, v in found.normals.items()},
+                fronts={k: [np.asarray(a).tolist(), np.asarray(b).tolist()] for k, (a, b) in found.fronts.items()},
+                affordances=[dict(action=a.action, posture=a.posture, phrases=list(a.phrases),
+                                  contacts=[[c.body_part, c.object_part, c.kind] for c in a.contacts])
+                             for a in found.affordances], parts=list(found.parts))
+    np.savez(tmp, meta=np.array(json.dumps(meta)), **{f"part_{i}": f for i, f in enumerate(found.parts.values())})
+    os.replace(tmp, path)
+    return found
+
+
+def _from_arrays(z) -> Discovery:
+    import json
+
+    meta = json.loads(str(z["meta"]))
+    out = Discovery(walk_in=bool(meta["walk_in"]), floor=meta["floor"],
+                    facing=None if meta["facing"] is None else np.asarray(meta["facing"], float))
+    out.parts = {k: np.asarray(z[f"part_{i}"]) for i, k in enumerate(meta["parts"])}
+    out.classes = dict(meta["classes"])
+    out.normals = {k: None if v is None else np.asarray(v, float) for k, v in meta["normals"].items()}
+    out.fronts = {k: (np.asarray(a, float), np.asarray(b, float)) for k, (a, b) in meta["fronts"].items()}
+    out.affordances = [Affordance("", a["action"], tuple(Contact(*c) for c in a["contacts"]), a["posture"],
+                                  tuple(a["phrases"])) for a in meta["affordances"]]
+    return out
+
+
 def discover(mesh: trimesh.Trimesh, walk_in: bool) -> Discovery:
     """Parts and affordances of `mesh` (object frame, metres, +Z up)."""
     out = Discovery(walk_in=walk_in)
