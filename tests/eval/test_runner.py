@@ -18,6 +18,7 @@ import pytest
 from interact.errors import InteractError
 from interact.eval.runner import evaluate, finished_records
 from interact.eval.suite import load_suite, resolve_config, suite_names
+from interact.viz.preview import draw_preview
 
 REPO = Path(__file__).resolve().parents[2]
 TINY = """\
@@ -89,7 +90,7 @@ def local_run(tiny, tmp_path_factory):
     junk.mkdir()
     (junk / "sample.json").write_text("{}")
     t0 = time.perf_counter()
-    summary = evaluate(tiny, out, workers=1, progress=False)   # a pool of one worker process
+    summary = evaluate(tiny, out, workers=1, progress=False, draw=draw_preview)   # a pool of one worker process
     print(f"run 2: {time.perf_counter() - t0:.1f} s")
     return dict(out=out, rc=rc, log=text, interrupted=interrupted, first=first, first_mtime=first_mtime,
                 junk=junk, summary=summary)
