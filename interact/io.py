@@ -35,6 +35,14 @@ def atomic_folder(out: str | Path, overwrite: bool = False):
         raise
 
 
+def cache_dir(kind: str) -> Path:
+    """Where interact caches what it computes once (`kind`: sdf, embeddings, convex, mass...):
+    `$INTERACT_CACHE_DIR/<kind>`, default `~/.cache/interact/<kind>`."""
+    root = os.environ.get("INTERACT_CACHE_DIR")
+    base = Path(root).expanduser() if root else Path.home() / ".cache" / "interact"
+    return base / kind
+
+
 def check_writable(out: str | Path, overwrite: bool = False) -> None:
     """Fail early, with one line, when `out` cannot be written as a folder (exists without
     `overwrite`, or its parent cannot be created or written)."""

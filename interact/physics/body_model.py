@@ -17,16 +17,14 @@ SMPL-X file or the open default body).
 
 from __future__ import annotations
 
-import hashlib
 from dataclasses import dataclass
 
 import numpy as np
 
+from interact.body.mass import DENSITY, mass_properties, segment_of_joint
 from interact.body.skeleton import NUM_BODY_JOINTS, SMPL_BODY_JOINTS
 from interact.errors import InteractError
 
-DENSITY = 1010.0          # kg/m^3, whole human body (lungs included)
-VOXEL = 0.012             # m, voxel edge for the mass integration
 REFERENCE_MASS = 75.0     # kg, the body the torque table below describes
 LIMIT_SLACK = 0.035       # rad (2 degrees) past the optimiser's soft limits before a pose is reported beyond them
 # Peak isometric torques of an adult (N m, per axis), after Anderson et al. 2007 and the joint
@@ -79,19 +77,6 @@ class PhysicsBody:
         return [int(i) for i in np.nonzero(counts >= max(1, 0.1 * len(seg)))[0]]
 
 
-def segment_of_joint(parents) -> np.ndarray:
-    """(J,) the body segment (0..21) each model joint belongs to: itself for the 22 body joints,
-    else its nearest body-joint ancestor."""
-    parents = np.asarray(parents)
-    out = np.arange(len(parents))
-    for j in range(len(parents)):
-        k = j
-        while k > NUM_BODY_JOINTS:
-            k = int(parents[k])
-        out[j] = k
-    return out
-
-
 def torque_limit(name: str, mass: float) -> float:
     base = name.split("_", 1)[1] if name.startswith(("left_", "right_")) else name
     return TORQUE_LIMITS[base] * mass / REFERENCE_MASS
@@ -122,7 +107,7 @@ def build_body(model, params: dict, density: float = DENSITY) -> PhysicsBody:
 
     seg_of = segment_of_joint(model.parents)
     vertex_segment = seg_of[model.dominant_joint]
-    masses = _mass_properties(v_rest.astype(np.float32), np.asarray(model.faces), vertex_segment, density)
+    masses = mass_properties(v_rest.astype(np.float32), np.asarray(model.faces), vertex_segment, density)
     limits = joint_limits().double().numpy()
     body_mass = sum(v[0] for k, v in masses.items() if k != "volume")
 
@@ -160,76 +145,3 @@ def build_body(model, params: dict, density: float = DENSITY) -> PhysicsBody:
                        root_quat=np.array([quat[3], quat[0], quat[1], quat[2]]),
                        mesh_volume=masses["volume"], vertex_segment=vertex_segment, widened=widened,
                        beyond=beyond)
-
-
-def _mass_properties(v_rest: np.ndarray, faces: np.ndarray, vertex_segment: np.ndarray, density: float) -> dict:
-    """{segment: (mass, com (3,), inertia about com (3,3), volume)} and {"volume": mesh volume}, from
-    voxels inside the closed rest mesh, each given to its nearest vertex's segment. Cached per shape,
-    in memory and on disk (`$INTERACT_CACHE_DIR/physics`)."""
-    import os
-    import tempfile
-
-    from interact.scene.sdf import cache_dir
-
-    h = hashlib.sha256(f"mass-v1-{VOXEL}-{density}".encode())
-    for a in (v_rest, faces, vertex_segment):
-        h.update(np.ascontiguousarray(a).tobytes())
-    key = h.hexdigest()[:32]
-    if key in _MASS_CACHE:
-        return _MASS_CACHE[key]
-    path = cache_dir().parent / "physics" / f"mass_{key}.npz"
-    if path.is_file():
-        with np.load(path) as z:
-            out = {"volume": float(z["volume"])}
-            for s, m, c, i, v in zip(z["segments"], z["mass"], z["com"], z["inertia"], z["seg_volume"]):
-                out[int(s)] = (float(m), c, i, float(v))
-    else:
-        out = _integrate(v_rest, faces, vertex_segment, density)
-        segs = sorted(k for k in out if k != "volume")
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".npz")
-        os.close(fd)
-        np.savez(tmp, volume=out["volume"], segments=np.array(segs), mass=np.array([out[k][0] for k in segs]),
-                 com=np.array([out[k][1] for k in segs]), inertia=np.array([out[k][2] for k in segs]),
-                 seg_volume=np.array([out[k][3] for k in segs]))
-        os.replace(tmp, path)
-    _MASS_CACHE[key] = out
-    return out
-
-
-_MASS_CACHE: dict = {}
-
-
-def _integrate(v_rest, faces, vertex_segment, density) -> dict:
-    """Voxel integration of the closed rest mesh (see `_mass_properties`)."""
-    import open3d as o3d
-    import trimesh
-    from scipy.spatial import cKDTree
-
-    mesh = trimesh.Trimesh(v_rest, faces, process=False)
-    lo, hi = v_rest.min(0), v_rest.max(0)
-    axes = [np.arange(lo[a] + VOXEL / 2, hi[a], VOXEL) for a in range(3)]
-    grid = np.stack(np.meshgrid(*axes, indexing="ij"), -1).reshape(-1, 3).astype(np.float32)
-    rc = o3d.t.geometry.RaycastingScene()
-    rc.add_triangles(o3d.core.Tensor(v_rest.astype(np.float32)), o3d.core.Tensor(faces.astype(np.uint32)))
-    inside = rc.compute_occupancy(o3d.core.Tensor(grid)).numpy() > 0.5
-    pts = grid[inside].astype(np.float64)
-    seg = vertex_segment[cKDTree(v_rest).query(pts)[1]]
-    cell = VOXEL ** 3
-    out = {"volume": float(abs(mesh.volume))}
-    for s in np.unique(seg):
-        q = pts[seg == s]
-        m = density * cell * len(q)
-        com = q.mean(0)
-        r = q - com
-        inertia = density * cell * (np.eye(3) * (r * r).sum() - r.T @ r)
-        inertia += np.eye(3) * m * VOXEL ** 2 / 6.0   # each voxel's own inertia
-        out[int(s)] = (float(m), com, inertia, float(cell * len(q)))
-    # the voxel count misses or adds a thin skin: scale masses so the total is density x mesh volume
-    total = sum(v[3] for k, v in out.items() if k != "volume")
-    f = out["volume"] / total if total > 0 else 1.0
-    for k in list(out):
-        if k != "volume":
-            m, com, inertia, vol = out[k]
-            out[k] = (m * f, com, inertia * f, vol * f)
-    return out

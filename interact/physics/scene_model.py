@@ -39,9 +39,9 @@ class SceneGeom:
 
 def convex_cache_dir() -> Path:
     """`$INTERACT_CACHE_DIR/convex` (default `~/.cache/interact/convex`), beside the SDF grids."""
-    from interact.scene.sdf import cache_dir
+    from interact.io import cache_dir
 
-    return cache_dir().parent / "convex"
+    return cache_dir("convex")
 
 
 def scene_geoms(scene, region: np.ndarray | None = None, progress=None) -> list[SceneGeom]:

@@ -22,6 +22,8 @@ from pathlib import Path
 
 import numpy as np
 
+from interact import io
+
 os.environ.setdefault("HF_HUB_OFFLINE", "1")
 
 MODEL_NAME = "sentence-transformers/all-MiniLM-L6-v2"
@@ -45,9 +47,7 @@ def model_dir() -> Path:
 
 def cache_dir() -> Path:
     """Where embeddings are cached (`$INTERACT_CACHE_DIR/embeddings` or ~/.cache/interact/embeddings)."""
-    root = os.environ.get("INTERACT_CACHE_DIR")
-    base = Path(root).expanduser() if root else Path.home() / ".cache" / "interact"
-    return base / "embeddings"
+    return io.cache_dir("embeddings")
 
 
 class _Bert:
