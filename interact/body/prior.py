@@ -1,4 +1,5 @@
-"""Pose prior for the 21 SMPL body joints: anatomical limits per joint and axis, and seed postures.
+"""Pose prior for the 21 SMPL body joints: anatomical limits per joint and axis, seed postures,
+and a Gaussian mixture learnt from real motion capture (`PosePrior`).
 
 Axes are SMPL's joint frames in the T-pose (+X the body's left, +Y up, +Z forward). Worked out
 from the rest geometry: knee flexion is +x, hip flexion -x, forward bending of the spine +x,
@@ -9,12 +10,16 @@ Limits are on axis-angle components, a close proxy for Euler angles within these
 from __future__ import annotations
 
 import math
+from functools import lru_cache
+from pathlib import Path
 
+import numpy as np
 import torch
 
 from interact.body.skeleton import SMPL_BODY_JOINTS
 
 D = math.pi / 180.0
+PRIOR_FILE = Path(__file__).resolve().parent / "assets" / "pose_prior.npz"
 
 # joint: ((x_lo, x_hi), (y_lo, y_hi), (z_lo, z_hi)) in radians; the left side, mirrored for right
 _LEFT_LIMITS = {
@@ -110,3 +115,44 @@ def relaxed_hand(num_joints: int = 15, side: str = "left", curl: float = 0.25) -
     pose[:12, 2] = sign * curl                    # four fingers, all three joints
     pose[12:, 2] = sign * curl * 0.4              # thumb: less
     return pose.reshape(-1)
+
+
+def mirror_body_pose(pose):
+    """(N, 63) body poses of the mirror-image body (left and right swapped, reflected in x): each
+    joint's axis-angle (x, y, z) becomes (x, -y, -z) on the other side. numpy or torch."""
+    names = SMPL_BODY_JOINTS[1:]
+    swap = [names.index(n.replace("left_", "@").replace("right_", "left_").replace("@", "right_")) for n in names]
+    p = pose.reshape(pose.shape[0], len(names), 3)[:, swap]
+    sign = p.new_tensor([1.0, -1.0, -1.0]) if isinstance(p, torch.Tensor) else np.array([1.0, -1.0, -1.0])
+    return (p * sign).reshape(pose.shape[0], -1)
+
+
+class PosePrior:
+    """How unlike real people a body pose is: the negative log-likelihood of a Gaussian mixture
+    over the `body_pose` numbers of the joints motion capture sees (`dims`: hips, knees, ankles,
+    spine, neck, shoulders, elbows), learnt from CMU clips (`tools/learn_pose_prior.py`), in
+    SMPLify's max-mixture form: min over components of 0.5 |L_k^-1 (x - mu_k)|^2 - log w_k +
+    log |L_k| (L_k the covariance's Cholesky factor), offset so its smallest possible value is 0."""
+
+    def __init__(self, path: Path = PRIOR_FILE, device="cpu"):
+        z = np.load(path)
+        L = np.linalg.cholesky(z["covs"].astype(np.float64))
+        const = -np.log(z["weights"].astype(np.float64)) + np.log(np.diagonal(L, axis1=1, axis2=2)).sum(1)
+        f32 = dict(dtype=torch.float32, device=device)
+        self.dims = torch.as_tensor(z["dims"], dtype=torch.long, device=device)   # (D,) of the 63
+        self.means = torch.as_tensor(z["means"], **f32)                          # (K, D)
+        self.whiten = torch.as_tensor(np.linalg.inv(L).transpose(0, 2, 1), **f32)  # (K, D, D): x @ W = L^-1 x
+        self.const = torch.as_tensor(const - const.min(), **f32)                 # (K,)
+        self.clips = [str(c) for c in z["clips"]]
+
+    def __call__(self, body_pose: torch.Tensor) -> torch.Tensor:
+        """(B, 63) -> (B,)"""
+        d = body_pose[:, None, self.dims] - self.means                           # (B, K, D)
+        z = torch.einsum("bkd,kde->bke", d, self.whiten)
+        return (0.5 * (z ** 2).sum(-1) + self.const).amin(1)
+
+
+@lru_cache(maxsize=4)
+def pose_prior(device: str = "cpu") -> PosePrior:
+    """The shipped prior on `device`, loaded once."""
+    return PosePrior(PRIOR_FILE, device)

@@ -6,9 +6,12 @@
 - penetration: PROX's sum of |sdf| over vertices inside the scene (all objects and the floor),
   with a small margin, normalised by the vertex count;
 - floating: the body's closest vertex to the scene must touch it;
-- balance: for standing-like postures the centre of mass lies over the feet;
+- balance: on the feet (standing, walking, leaning, squatting), the centre of mass (segment
+  masses at human density, `body.mass`) lies inside the support polygon of the soles that touch
+  down, with a margin (16 directions of the polygon's support function);
 - palm: a hand touching a part's face turns its palm to it (hands on keys rest palm down);
 - limits / pose_reg / hand_reg: anatomical joint limits and regularisers;
+- prior: how unlike real people the body pose is (a mixture learnt from CMU motion capture);
 - self_penetration: overlap of the capsules along the limbs and trunk (a hand through a thigh);
 - self-contacts (in `contact`): a body part onto another surface of the body (a hand on the
   forehead, a foot on the other knee) by the soft closest distance of their vertices, or kept
@@ -23,13 +26,18 @@ from __future__ import annotations
 import numpy as np
 import torch
 
-from interact.body.prior import joint_limits, limit_penalty
+from interact.body.mass import vertex_masses
+from interact.body.prior import joint_limits, limit_penalty, pose_prior
 from interact.body.rotations import rot6d_to_matrix
 from interact.body.parts_vocab import base_name
 from interact.body.self_contact import soft_closest
 from interact.optim.problem import HAND_PARTS
 
-STANDING = ("standing", "walking", "leaning")
+STANDING = ("standing", "walking", "leaning", "squatting")
+BALANCE_MARGIN = 0.04      # metres: the centre of mass keeps this far inside the feet's support polygon
+SOLE_DOWN = 0.01           # metres: soles within this of the lowest sole point carry the body
+_ANGLES = torch.arange(16) * (2 * np.pi / 16)
+DIRECTIONS = torch.stack([torch.cos(_ANGLES), torch.sin(_ANGLES)], 1)   # (16, 2) unit directions
 # Share of a body part's vertices that must touch: large for the parts that bear weight (a
 # foot flat on the floor, buttocks on a seat, a back on a mattress), small for reaching parts.
 CONTACT_SHARE = {"sole": 0.4, "buttocks": 0.3, "back": 0.3, "upper_back": 0.3, "lower_back": 0.3,
@@ -94,7 +102,11 @@ class Objective:
         self.margin = torch.as_tensor(margin if vertex_ids is None else margin[vertex_ids], device=dev)
         soles = position[problem.sole_ids]
         self.soles = torch.as_tensor(soles[soles >= 0], device=dev)
+        mass = vertex_masses(problem.body, vertex_ids)
+        self.mass = torch.as_tensor(mass / mass.sum(), dtype=torch.float32, device=dev)   # (V',) sums to 1
+        self.directions = DIRECTIONS.to(dev)
         self.limits = joint_limits().to(dev)
+        self.prior = pose_prior(str(dev)) if self.w.prior > 0 else None
         # the torso stays near vertical for upright postures and for a back leaning against something
         back_lean = any(t.relation.kind == "against" and base_name(t.body_part) in ("back", "upper_back", "lower_back")
                         for t in problem.targets)
@@ -179,9 +191,7 @@ class Objective:
         # rests on whatever is below it. Strongest lying down, where nothing else keeps limbs down.
         terms["gravity"] = verts[..., 2].mean(1) * (5.0 if self.p.posture == "lying" else 1.0)
         if self.p.posture in STANDING and len(self.soles):
-            com = verts[..., :2].mean(1)
-            support = verts[:, self.soles, :2].mean(1)
-            terms["balance"] = torch.relu((com - support).norm(dim=-1) - 0.05) ** 2
+            terms["balance"] = self.balance(verts)
         else:
             terms["balance"] = zero
         if self.upright:  # torso near vertical unless the text says otherwise
@@ -194,6 +204,7 @@ class Objective:
         terms["self_penetration"] = self.p.self_contact(joints)
         terms["limits"] = limit_penalty(body_pose, self.limits)
         terms["pose_reg"] = ((body_pose - seed_pose) ** 2).sum(1)
+        terms["prior"] = self.prior(body_pose) if self.prior is not None else zero
         if relaxed_hands is not None and "hands" in params:
             terms["hand_reg"] = ((params["hands"] - relaxed_hands) ** 2).sum(1)
         else:
@@ -206,6 +217,17 @@ class Objective:
         else:
             terms["alignment"] = zero
         return terms
+
+    def balance(self, verts: torch.Tensor) -> torch.Tensor:
+        """(B,) squared distance by which the centre of mass, over the floor, lies outside the support
+        polygon of the soles that touch down (shrunk by `BALANCE_MARGIN`), summed over 16 directions
+        of the polygon's support function (an outer 16-gon: exact for a polygon's extreme points)."""
+        com = (self.mass[None, :, None] * verts[..., :2]).sum(1)                        # (B, 2)
+        soles = verts[:, self.soles]                                                     # (B, S, 3)
+        down = soles[..., 2] <= soles[..., 2].amin(1, keepdim=True) + SOLE_DOWN          # (B, S)
+        reach = soles[..., :2] @ self.directions.T                                       # (B, S, 16)
+        reach = reach.masked_fill(~down[..., None], -1e3).amax(1)                        # (B, 16)
+        return (torch.relu(com @ self.directions.T - reach + BALANCE_MARGIN) ** 2).sum(1)
 
     def total(self, terms: dict[str, torch.Tensor]) -> torch.Tensor:
         return sum(getattr(self.w, name) * value for name, value in terms.items())
