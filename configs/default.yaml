@@ -13,5 +13,5 @@ stages:
   - {name: pose, iters: 60, lr: 0.02, vertices: 1500, params: [transl, orient, body_pose], keep: 6, hands: fingertips}
   - {name: refine, iters: 30, lr: 0.01, vertices: 4000, params: [transl, orient, body_pose], hands: true}
 weights: {contact: 60.0, palm: 20.0, on_surface: 400.0, penetration: 3000.0, floating: 300.0, gravity: 1.0, balance: 20.0, upright: 50.0,
-          limits: 30.0, pose_reg: 0.1, text: 3.0, alignment: 0.5, hand_reg: 0.5,
+          limits: 30.0, pose_reg: 0.1, prior: 0.03, text: 3.0, alignment: 0.5, hand_reg: 0.5,
           self_penetration: 1000.0}

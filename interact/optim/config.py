@@ -35,7 +35,7 @@ class Weights:
     upright: float = 50.0
     limits: float = 30.0
     pose_reg: float = 0.1
-    prior: float = 0.0
+    prior: float = 0.03
     text: float = 3.0
     alignment: float = 0.5
     hand_reg: float = 0.5
