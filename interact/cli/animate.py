@@ -55,8 +55,8 @@ def run(args: argparse.Namespace) -> int:
 
 
 def preview_gif(motion, path: Path, size=(360, 300), max_frames: int = 45, views: int = 2) -> Path:
-    """An animated GIF of the motion in its scene (the renderer of preview.png): a fixed camera
-    framed on the whole motion, from the front of its overall direction and from the side."""
+    """An animated GIF of the motion in its scene (the renderer of preview.png): two fixed cameras
+    framed on the whole motion, three-quarter on the body's front at the end and from its side."""
     import tempfile
 
     import trimesh
@@ -81,7 +81,7 @@ def preview_gif(motion, path: Path, size=(360, 300), max_frames: int = 45, views
             meshes.append((mesh, SCENE_RGB))
     target = np.stack([lo - 0.2, hi + 0.2])
     az = _azimuth(motion)
-    chosen = [(az, 15.0), (az + 90.0, 15.0)][:views]
+    chosen = [(az, 15.0), (az - 90.0, 15.0)][:views]
     frames = []
     with tempfile.TemporaryDirectory() as tmp:
         for k, v in enumerate(verts):
@@ -96,17 +96,8 @@ def preview_gif(motion, path: Path, size=(360, 300), max_frames: int = 45, views
 
 
 def _azimuth(motion) -> float:
-    """Camera azimuth (render convention: 0 looks from -Y) facing the body at its first frame,
-    turned to see the path side-on when the body travels."""
+    """Camera azimuth (render convention: 0 looks from -Y): three-quarter on the body's front as
+    the motion ends (where the last step's key state is)."""
     from interact.viz.preview import body_azimuth
 
-    pel = motion.joints[:, 0, :2]
-    travel = pel[-1] - pel[0]
-    span = pel.max(0) - pel.min(0)
-    if np.linalg.norm(span) > 1.0:          # look across the main direction of travel
-        d = np.array([1.0, 0.0]) if span[0] >= span[1] else np.array([0.0, 1.0])
-        if travel @ d < 0:
-            d = -d
-        side = np.array([-d[1], d[0]])
-        return float(np.degrees(np.arctan2(side[0], -side[1])))
-    return body_azimuth(motion.joints[0])
+    return body_azimuth(motion.joints[-1]) + 35.0

@@ -137,9 +137,12 @@ def animate(text: str, scene, body=None, seconds: float | None = None, fps: int 
     timings["plan"] = time.perf_counter() - t0 - timings["key_states"]
     arrays = tl.arrays()
     segments = tl.segments
-    pairs = tl.pairs
+    pairs, reach = tl.pairs, tl.reach
     if seconds is not None:
-        arrays, segments, pairs = retime(arrays, segments, pairs, max(2, int(round(seconds * fps))))
+        n = max(2, int(round(seconds * fps)))
+        scale = (n - 1) / max(len(arrays["transl"]) - 1, 1)
+        reach = [(int(round(f * scale)), a, z) for f, a, z in reach]
+        arrays, segments, pairs = retime(arrays, segments, pairs, n)
     cfg = TrajectoryConfig()
     if iters is not None:
         cfg.iters = max(0, int(iters))
@@ -149,7 +152,8 @@ def animate(text: str, scene, body=None, seconds: float | None = None, fps: int 
         from tqdm import tqdm
 
         bar = tqdm(total=cfg.iters, desc="trajectory", leave=False)
-    params, terms = optimise_trajectory(body, scene, arrays, pairs, cfg, progress=(lambda i: bar.update(1)) if bar else None)
+    params, terms = optimise_trajectory(body, scene, arrays, pairs, cfg, progress=(lambda i: bar.update(1)) if bar else None,
+                                        reach=reach)
     if bar:
         bar.close()
     timings["trajectory"] = time.perf_counter() - t0

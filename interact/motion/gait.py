@@ -21,7 +21,6 @@ from interact.motion.keystates import J, Kinematics
 
 G = 9.81
 DOUBLE_SUPPORT = 0.2   # share of a step both feet are down (walking)
-HEEL, TOE = 0.07, 0.14  # foot extent behind and ahead of the ankle's ground point (metres)
 
 
 @dataclass
@@ -90,7 +89,7 @@ def walk(k: Kinematics, fm, path: np.ndarray, entry: dict, fps: int, start_headi
             sd = min(max(si + d, 0), S)
             p, t, nrm = at(sd)
             c = p + side * half_width * nrm
-            hz = fm.height_at(np.stack([c - HEEL * t, c, c + TOE * t]))
+            hz = fm.height_at(np.stack([c - (k.heel_reach + 0.02) * t, c, c + (k.toe_reach + 0.03) * t]))
             cost = (hz.max() - hz.min()) * 10 + abs(d)
             if best is None or cost < best[0]:
                 best = (cost, c, t, float(np.median(hz)), sd)

@@ -45,7 +45,11 @@ class Kinematics:
         self.shaped = body.shaped()
         self.rest = self.shaped.J_rest[0].cpu().numpy()      # (J, 3) rest joints, model frame
         self.dims = {k: v for k, v in body.param_dims().items() if k in POSE_KEYS}
-        out = self.joints(self.neutral())
+        out, verts = self.forward(self.neutral(), vertices=True)
+        sole = verts[body.parts["left_sole"]]
+        # the sole's reach ahead of and behind the ankle (the neutral body faces -Y)
+        self.toe_reach = float(out[J["left_ankle"], 1] - sole[:, 1].min())
+        self.heel_reach = float(sole[:, 1].max() - out[J["left_ankle"], 1])
         self.ankle_height = float(0.5 * (out[J["left_ankle"], 2] + out[J["right_ankle"], 2]) - self._sole_z(self.neutral()))
         self.leg_length = float(np.linalg.norm(self.rest[J["left_hip"]] - self.rest[J["left_knee"]]) +
                                 np.linalg.norm(self.rest[J["left_knee"]] - self.rest[J["left_ankle"]]) +

@@ -89,9 +89,12 @@ def path_shape(xy: np.ndarray, shape: str | None, clockwise: bool = True) -> dic
         ok = (1.0 <= c["radius_m"] <= 3.0 and c["rms_m"] < 0.15 * c["radius_m"] and abs(swept) >= 300
               and (swept < 0) == clockwise)
         out.update(c, clockwise=swept < 0, holds=bool(ok))
-    elif shape == "line":
-        chord = float(np.linalg.norm(xy[-1] - xy[0]))
-        straight = chord / max(length, 1e-6)
+    elif shape == "line":          # on the track smoothed over about a stride (the pelvis sways side to side)
+        from scipy.ndimage import gaussian_filter1d
+
+        sm = gaussian_filter1d(xy, sigma=min(10.0, len(xy) / 6 + 1e-6), axis=0, mode="nearest")
+        chord = float(np.linalg.norm(sm[-1] - sm[0]))
+        straight = chord / max(float(np.linalg.norm(np.diff(sm, axis=0), axis=1).sum()), 1e-6)
         out.update(straightness=round(straight, 3), holds=bool(straight > 0.9 and chord > 0.5))
     return out
 

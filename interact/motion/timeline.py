@@ -42,6 +42,7 @@ class Timeline:
         self.parts: list[dict] = []
         self.segments: list[Segment] = []
         self.pairs: list[tuple[int, str, str, float]] = []
+        self.reach: list[tuple[int, str, float]] = []     # (frame, joint, highest z it may be at)
 
     @property
     def n(self) -> int:
@@ -381,12 +382,6 @@ class Planner:
                     cur = self.tl.last()
                 self._approach(i, step, target)
                 cur = self.tl.last()
-        planted, xy = self.tl.last_feet()
-        planted &= self.tl.grounded(target.params)
-        jb = self.k.joints(target.params)
-        for f, (_, ankle, _) in enumerate(FEET):
-            if np.linalg.norm(xy[f] - jb[J[ankle], :2]) > 0.12:
-                planted[f] = False
         seconds = float(step.entry.get("seconds", 1.5))
         vias = self._vias(cur, target.params)
         start = self.tl.n
@@ -394,17 +389,27 @@ class Planner:
             seconds = max(seconds, 2.4)
             prev = cur
             for v in vias:
-                self.tl.transition(prev, v, seconds / (len(vias) + 1), self.tl.last_feet()[0] & self.tl.grounded(v)
-                                   & self.tl.grounded(prev), pin_end=1.0)
+                self.tl.transition(prev, v, seconds / (len(vias) + 1), self._stays(v), pin_end=1.0)
                 prev = v
-            planted = self.tl.last_feet()[0] & self.tl.grounded(target.params)
             cur = prev
             seconds = seconds / (len(vias) + 1)
+        planted = self._stays(target.params)
         _, end = self.tl.transition(cur, target.params, seconds, planted, pin_end=6.0)
         h0, h1 = self.tl.hold(target, 0.3, pin=6.0)
         self.tl.segments.append(Segment(i, step.verb, "state", start, h1, label or step.text,
                                         keys=[(end - 1, None, target)], info={"prompt": target.label}))
         self.state = target
+
+    def _stays(self, params: dict) -> np.ndarray:
+        """(2,) feet that bear weight now and in `params` at the same place (within 5 cm): they
+        stay planted on the way there (a foot that must move further steps)."""
+        planted, xy = self.tl.last_feet()
+        planted = planted & self.tl.grounded(params)
+        j = self.k.joints(params)
+        for f, (_, ankle, _) in enumerate(FEET):
+            if np.linalg.norm(xy[f] - j[J[ankle], :2]) > 0.05:
+                planted[f] = False
+        return planted
 
     def _sitting_on(self, obj: str) -> State:
         return self.opt.state(f"sitting on the {obj.replace('_', ' ')}", obj)
@@ -490,6 +495,12 @@ class Planner:
                 if key.get("together"):
                     a, b = key["together"]
                     self.tl.pairs.append((frame, a, b, 0.1))
+                if key.get("reach"):             # a joint down to this height over the floor (picking up)
+                    joint, height = key["reach"]
+                    joint = joint if step.side != "right" else joint.replace("left_", "right_")
+                    floor = float(self.fm.height_at(self.k.joints(params)[None, J[joint], :2])[0])
+                    for f in range(max(0, frame - 3), frame + 1 + int(float(key.get("hold", 0)) * self.fps)):
+                        self.tl.reach.append((f, joint, floor + float(height)))
                 prev, prev_planted = params, want
         self.tl.transition(prev, cur, per, prev_planted & self.tl.grounded(cur), pin_end=2.0)
         self.tl.segments.append(Segment(i, step.verb, "cycle", seg_start, self.tl.n, step.text, keys=marks,

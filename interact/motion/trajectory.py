@@ -5,7 +5,8 @@ smooth corrections (accelerations of the joints' displacements from the initial 
 is smooth by construction; velocities of the pose), scene
 penetration on every frame (the scene SDF on a vertex subset, floor included), key states
 pinned from the frame they are reached (so their contacts hold), the centre of mass over the
-planted feet (balance), two joints meeting where a key asks (a clap), joint limits, and
+planted feet (balance), two joints meeting where a key asks (a clap), a hand down to the floor
+where one asks (picking up), joint limits, and
 staying near the initial motion.
 """
 
@@ -137,19 +138,19 @@ def fill_targets(arrays: dict, joints0: np.ndarray) -> tuple[np.ndarray, np.ndar
 
 
 def optimise_trajectory(body, scene, arrays: dict, pairs: list, cfg: TrajectoryConfig | None = None,
-                        progress=None) -> tuple[dict, dict]:
+                        progress=None, reach: list | None = None) -> tuple[dict, dict]:
     """Optimise the frames in `arrays` (smplx-style per-frame parameters plus targets); returns
     the new parameters and per-term losses."""
     cfg = cfg or TrajectoryConfig()
     threads = torch.get_num_threads()
     torch.set_num_threads(1)          # many small ops: one thread is fastest (as the pose optimiser's presets)
     try:
-        return _optimise(body, scene, arrays, pairs, cfg, progress)
+        return _optimise(body, scene, arrays, pairs, cfg, progress, reach or [])
     finally:
         torch.set_num_threads(threads)
 
 
-def _optimise(body, scene, arrays, pairs, cfg, progress):
+def _optimise(body, scene, arrays, pairs, cfg, progress, reach):
     t0 = time.perf_counter()
     ids = np.unique(np.concatenate([body.even_subset(cfg.vertices), body.parts["left_sole"][::8],
                                     body.parts["right_sole"][::8]]))
@@ -190,6 +191,7 @@ def _optimise(body, scene, arrays, pairs, cfg, progress):
     sched = torch.optim.lr_scheduler.LambdaLR(opt, lambda i: max(0.05, 1.0 - i / max(cfg.iters, 1)))
     both = (planted[:, 0] * planted[:, 1]) * (pin < 1.0)
     pair_idx = [(f, J[a], J[b], d) for f, a, b, d in pairs if f < T]
+    reach_idx = [(f, J[a], z) for f, a, z in reach if f < T]
     foot_idx = torch.tensor([list(p) for p in FOOT_JOINTS])
     terms = {}
     for it in range(cfg.iters):
@@ -217,6 +219,8 @@ def _optimise(body, scene, arrays, pairs, cfg, progress):
         L["balance"] = cfg.balance * (both * off ** 2).sum() / max(1.0, float(both.sum()))
         if pair_idx:
             L["pair"] = cfg.pair * sum(torch.relu(torch.linalg.norm(j[f, a] - j[f, b]) - d) ** 2 for f, a, b, d in pair_idx)
+        if reach_idx:
+            L["reach"] = cfg.pair * sum(torch.relu(j[f, a, 2] - z) ** 2 for f, a, z in reach_idx)
         L["limits"] = cfg.limits * limit_penalty(x["body_pose"], limits).mean()
         total = sum(L.values())
         opt.zero_grad()

@@ -11,7 +11,8 @@
 # start:     the key state a step starts from when the sentence begins with it ("rises from a
 #            laying position" starts lying; "gets off the bike" starts riding it).
 # keys:      per key: pose, planted feet, lift (metres the body leaves the ground on the way to it),
-#            hold (seconds), together (two joints that meet), checks ([joint, above|below, joint, metres]).
+#            hold (seconds), together (two joints that meet), reach ([joint, metres]: down to this height
+#            over the floor), checks ([joint, above|below, joint, metres]).
 # seconds:   time for the step (a cycle: per repetition).
 walk:
   phrases: [walk, walks, walking, walked, stroll, strolls, strolling, go to, goes to, going to, heads to, heading to,
@@ -110,7 +111,8 @@ pick_up:
   keys:
     - {pose: {spine1: [45, 0, 0], spine2: [25, 0, 0], spine3: [15, 0, 0], both_hip: [-55, 0, 0], both_knee: [55, 0, 0],
               both_ankle: [15, 0, 0], both_shoulder: [0, 0, -75], right_shoulder: [0, 40, -80], right_elbow: [0, 5, 0]},
-       planted: [left, right], hold: 0.4, checks: [[right_wrist, below, right_knee, 0.0]]}
+       planted: [left, right], hold: 0.4, reach: [right_wrist, 0.12],
+       checks: [[right_wrist, below, right_knee, 0.0]]}
 jump:
   phrases: [jump, jumps, jumping, hops, hop, hopping, leaps, leap, leaping]
   kind: cycle
