@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import lru_cache
+from pathlib import Path
 
 import numpy as np
 from scipy.ndimage import gaussian_filter1d
@@ -192,8 +194,30 @@ def _place(ankle, toe, planted, foot_heading, sel, foot, st, ankle_h, toe_fwd, t
     foot_heading[sel, foot] = math.atan2(t[1], t[0])
 
 
+GAIT_FILE = Path(__file__).with_name("assets") / "gait_walk.npz"
+LEARNT = [J[f"{s}_{p}"] - 1 for s in ("left", "right") for p in ("hip", "knee", "ankle", "foot")] + \
+         [J[n] - 1 for n in ("spine1", "spine2", "spine3")]     # body_pose rows the learnt cycle drives
+
+
+@lru_cache(maxsize=1)
+def learnt_cycle() -> np.ndarray | None:
+    """(P, 21, 3) body pose over one stride from CMU walking (tools/learn_motion.py; phase 0 =
+    the left heel strike), or None when the asset is missing."""
+    if not GAIT_FILE.exists():
+        return None
+    with np.load(GAIT_FILE) as z:
+        return z["body_pose"].reshape(-1, 21, 3).astype(np.float64)
+
+
+def _phase(time: np.ndarray, strikes: np.ndarray, Ts: float) -> np.ndarray:
+    first = strikes[0] - 2 * Ts
+    return np.interp(time, np.concatenate([[first], strikes, [strikes[-1] + 2 * Ts]]),
+                     np.arange(len(strikes) + 2, dtype=float)) % 1.0
+
+
 def _gait_pose(base: np.ndarray, time: np.ndarray, steps: list, Ts: float, n: int) -> np.ndarray:
-    """Leg and arm swing from each leg's phase (0 at its heel strike), blended in while moving."""
+    """Leg and arm swing from each leg's phase (0 at its heel strike), blended in while moving:
+    legs and trunk from the learnt CMU stride where it ships, arms from a swing opposite the legs."""
     pose = np.repeat(base[None], n, 0).reshape(n, 21, 3).copy()
     for side, sign in (("left", 1.0), ("right", -1.0)):      # arms close to the trunk, elbows a little bent
         pose[:, J[f"{side}_shoulder"] - 1] = np.radians([0.0, 0.0, -78.0 * sign])
@@ -201,17 +225,24 @@ def _gait_pose(base: np.ndarray, time: np.ndarray, steps: list, Ts: float, n: in
     moving = _smooth(np.minimum(time / Ts, (steps[-1][4] - time) / Ts + 0.5))
     for foot, name in ((0, "left"), (1, "right")):
         strikes = np.array([st[4] for st in steps if st[0] == foot and st[4] > 0] or [Ts])
-        first = strikes[0] - 2 * Ts
-        psi = np.interp(time, np.concatenate([[first], strikes, [strikes[-1] + 2 * Ts]]),
-                        np.arange(len(strikes) + 2, dtype=float)) % 1.0
+        psi = _phase(time, strikes, Ts)
         hip = -7.5 + 17.5 * np.cos(2 * math.pi * (psi - 0.55))
         knee = 5 + 55 * np.exp(-((psi - 0.78) / 0.11) ** 2) + 12 * np.exp(-((psi - 0.12) / 0.08) ** 2)
-        pose[:, J[f"{name}_hip"] - 1, 0] = np.radians(hip) * moving
-        pose[:, J[f"{name}_knee"] - 1, 0] = np.radians(knee) * moving
+        if learnt_cycle() is None:
+            pose[:, J[f"{name}_hip"] - 1, 0] = np.radians(hip) * moving
+            pose[:, J[f"{name}_knee"] - 1, 0] = np.radians(knee) * moving
         # the opposite arm swings with this leg: forward (-x about the hanging arm) as the leg swings forward
         other = "right" if name == "left" else "left"
         swing = np.radians(-15 * np.cos(2 * math.pi * (psi - 0.55))) * moving
         sh = J[f"{other}_shoulder"] - 1
         R = Rotation.from_euler("x", -swing[:, None]) * Rotation.from_rotvec(pose[:, sh])
         pose[:, sh] = R.as_rotvec()
+    cycle = learnt_cycle()
+    if cycle is not None:
+        left = np.array([st[4] for st in steps if st[0] == 0 and st[4] > 0] or [Ts])
+        u = _phase(time, left, Ts) * len(cycle)
+        i0 = np.floor(u).astype(int) % len(cycle)
+        w = (u - np.floor(u))[:, None, None]
+        legs = (1 - w) * cycle[i0][:, LEARNT] + w * cycle[(i0 + 1) % len(cycle)][:, LEARNT]
+        pose[:, LEARNT] = (1 - moving[:, None, None]) * pose[:, LEARNT] + moving[:, None, None] * legs
     return pose.reshape(n, 63)
