@@ -109,6 +109,9 @@ def spec_parts(spec, path=None, name: str | None = None, floor_at_mesh_bottom: b
     if floor is not False and not any(o.type == "floor" for o in objects):
         objects.append(floor_object(floor, objects, path, spec, floor_at_mesh_bottom))
     all_parts = {p for o in objects for p in o.parts}
+    for o in objects:   # a discovered affordance may count on a floor the spec turned off
+        if o.classes:
+            o.affordances = [a for a in o.affordances if all(c.object_part in all_parts for c in a.contacts)]
     for part, message in pending:
         if part not in all_parts:
             raise InteractError(f"{message} (parts: {', '.join(sorted(all_parts))})")
