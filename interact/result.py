@@ -163,12 +163,14 @@ def read_result(path, scene=None, body=None) -> ResultFolder:
     except Exception as exc:
         raise InteractError(f"{npz_path} is not a readable .npz ({type(exc).__name__}); rerun interact optimise") from None
 
+    options = {}
     if scene is None:
         info = report.get("scene") or {}
         scene = info.get("source") if info.get("source") and Path(info["source"]).exists() else info.get("name")
+        options = info.get("options") or {}          # how a mesh file was placed (up, scale, on_floor)
         if not scene:
             raise InteractError(f"{npz_path} has no report.json naming its scene: pass --scene NAME")
-    scene = scene if isinstance(scene, Scene) else Scene.load(scene)
+    scene = scene if isinstance(scene, Scene) else Scene.load(scene, **options)
     made_with = (report.get("body") or {}).get("name")
     model = BodyModel.load(body)
     if body in (None, "default") and made_with and made_with != model.name:

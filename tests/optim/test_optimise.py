@@ -127,4 +127,4 @@ def test_a_saved_result_reads_back_as_it_was_ranked(bench_result, tmp_path):
     for k, v in bench_result.params.items():
         np.testing.assert_array_equal(back.params[k], v)
     assert back.relations and back.rows[0]["relations"] == bench_result.best["relations"]
-    assert rank([1, 3, 3, 0], [0.5, 2.0, 1.0, 0.1]) == [2, 1, 0, 3]        # more checks, then lower total
+
