@@ -115,7 +115,7 @@ def test_any_model_file_can_be_the_body():
 
 
 def test_a_saved_result_reads_back_as_it_was_ranked(bench_result, tmp_path):
-    from interact.result import rank, read_result
+    from interact.result import read_result
 
     out = bench_result.save(tmp_path / "r")
     back = read_result(out)
