@@ -88,3 +88,22 @@ def test_rise_walk_a_clockwise_circle_and_lie_down():
 
     assert lying(m.joints[0]) and lying(m.joints[-1]) and not lying(m.joints[len(m.joints) // 2])
     assert m.metrics["penetration_max_m"] <= MAX_PENETRATION
+
+
+def test_motion_suite_checks_on_the_frames(bench_motion):
+    from interact.eval.suite import load_suite
+    from interact.errors import InteractError
+    from interact.motion.checks import run_motion_checks
+
+    suite = load_suite("motions")
+    assert suite.kind == "motion" and all(s.kind == "motion" for s in suite.samples())
+    bench = next(p for p in suite.prompts if p.text == "walks to the bench and sits down")
+    rows = run_motion_checks(bench.checks, bench_motion)
+    assert all(r["passed"] for r in rows), rows
+    # the same checks fail where the motion does not do it: no hand rises above the head here
+    (peaks,) = run_motion_checks([{"check": "hand_peaks", "count": 4}], bench_motion)
+    assert not peaks["passed"] and peaks["value"] == 0
+    (lying,) = run_motion_checks([{"check": "lying", "at": "end"}], bench_motion)
+    assert not lying["passed"]
+    with pytest.raises(InteractError, match="unknown check"):
+        run_motion_checks([{"check": "teleport"}], bench_motion)
