@@ -27,10 +27,11 @@ import yaml
 
 from interact.errors import InteractError
 from interact.optim.config import CONFIG_DIR, OptimConfig
+from interact.scene.load import PLACEMENT_KEYS
 
 SUITES_DIR = CONFIG_DIR / "suites"
 _DEFAULT_KEYS = {"body", "config", "seed", "samples"}
-_PROMPT_KEYS = {"scene", "text", "samples", "checks", "seed", "id", "tags"}
+_PROMPT_KEYS = {"scene", "placement", "text", "samples", "checks", "seed", "id", "tags"}
 _SUITE_KEYS = {"name", "description", "defaults", "prompts", "include", "kind"}
 KINDS = ("pose", "motion")   # `kind: motion`: prompts are motions (interact animate), checks interact.motion.checks
 
@@ -49,6 +50,7 @@ class Prompt:
     seed: int
     tags: list = field(default_factory=list)
     id: str | None = None
+    placement: dict = field(default_factory=dict)   # a mesh-file scene's up / scale / on_floor
 
 
 @dataclass
@@ -67,11 +69,14 @@ class Sample:
     checks: list
     tags: list
     kind: str = "pose"
+    placement: dict = field(default_factory=dict)
 
     @property
     def key(self) -> str:
         """What the result depends on: a finished sample is reused only when its key matches."""
         parts = [self.scene, self.text, self.seed, self.body, self.config, self.checks]
+        if self.placement:
+            parts.append(self.placement)
         if self.kind != "pose":
             parts.append(self.kind)
         blob = json.dumps(parts, sort_keys=True, default=str)
@@ -99,13 +104,14 @@ class Suite:
         scenes = {}
         for i, p in enumerate(self.prompts):
             where = f"{self.path}: prompts[{i}] ({p.scene}: {p.text!r})"
-            if p.scene not in scenes:
+            key = (p.scene, json.dumps(p.placement, sort_keys=True))
+            if key not in scenes:
                 try:
-                    scenes[p.scene] = Scene.load(p.scene)
+                    scenes[key] = Scene.load(p.scene, **p.placement)
                 except InteractError as exc:
                     raise InteractError(f"{where}: {exc}") from None
             if self.kind == "pose":
-                _validate_checks(p.checks, where, scenes[p.scene])
+                _validate_checks(p.checks, where, scenes[key])
 
     def samples(self, limit: int | None = None, config=None) -> list[Sample]:
         """Every sample in suite order (prompt by prompt); `limit` keeps the first N; `config`
@@ -119,7 +125,7 @@ class Suite:
             for j in range(p.samples):
                 out.append(Sample(id=f"{base}__s{j}", prompt_index=i, sample_index=j, scene=p.scene,
                                   text=p.text, seed=p.seed + j, body=body, config=cfg_dict, checks=p.checks,
-                                  tags=list(p.tags), kind=self.kind))
+                                  tags=list(p.tags), kind=self.kind, placement=dict(p.placement)))
         return out[:limit] if limit is not None else out
 
 
@@ -197,7 +203,11 @@ def load_suite(name_or_path) -> Suite:
         if not isinstance(checks, list):
             raise InteractError(f"{where}: `checks` must be a list")
         _validate_checks(checks, where, kind=kind)
-        prompt = Prompt(scene=str(p["scene"]), text=str(p["text"]).strip(),
+        placement = p.get("placement") or {}
+        if not isinstance(placement, dict) or set(placement) - set(PLACEMENT_KEYS):
+            raise InteractError(f"{where}: `placement` takes {', '.join(PLACEMENT_KEYS)} (how a mesh file is placed), "
+                                f"got {placement!r}")
+        prompt = Prompt(scene=str(p["scene"]), text=str(p["text"]).strip(), placement=dict(placement),
                         samples=_int(p.get("samples", samples), where, "samples", minimum=1), checks=checks,
                         seed=_int(p.get("seed", seed), where, "seed"), tags=list(p.get("tags") or []),
                         id=_slug(str(p["id"]), 60) if p.get("id") else None)

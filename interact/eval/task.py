@@ -3,6 +3,7 @@ result folder's files as bytes. The same function runs in a local worker or a Ra
 
 from __future__ import annotations
 
+import json
 import os
 import socket
 import tempfile
@@ -88,9 +89,11 @@ def evaluate_sample(sample: dict, draw=None) -> dict:
         body = _CACHE["bodies"].get(sample["body"])
         if body is None:
             body = _CACHE["bodies"][sample["body"]] = BodyModel.load(sample["body"])
-        scene = _CACHE["scenes"].get(sample["scene"])
+        placement = sample.get("placement") or {}
+        where = (sample["scene"], json.dumps(placement, sort_keys=True))
+        scene = _CACHE["scenes"].get(where)
         if scene is None:
-            scene = _CACHE["scenes"][sample["scene"]] = Scene.load(sample["scene"])
+            scene = _CACHE["scenes"][where] = Scene.load(sample["scene"], **placement)
         timings["load"] = time.perf_counter() - t
         cfg = OptimConfig.from_dict(sample["config"])
         n_grids = len(scene.sdf_stats)
@@ -163,9 +166,11 @@ def evaluate_motion_sample(sample: dict) -> dict:
         body = _CACHE["bodies"].get(sample["body"])
         if body is None:
             body = _CACHE["bodies"][sample["body"]] = BodyModel.load(sample["body"])
-        scene = _CACHE["scenes"].get(sample["scene"])
+        placement = sample.get("placement") or {}
+        where = (sample["scene"], json.dumps(placement, sort_keys=True))
+        scene = _CACHE["scenes"].get(where)
         if scene is None:
-            scene = _CACHE["scenes"][sample["scene"]] = Scene.load(sample["scene"])
+            scene = _CACHE["scenes"][where] = Scene.load(sample["scene"], **placement)
         fields, files = run_motion_sample(sample, body=body, scene=scene)
         record.update(fields)
     except Exception as exc:  # recorded, the run goes on
