@@ -50,7 +50,7 @@ def main(argv=None):
     print(f"motion      {args.prompt!r} in {args.scene}: {motion.num_frames} frames ({args.seconds:g} s at {motion.fps} fps)")
     print(f"reference   one optimise of {args.reference!r}: {ref:.1f} s")
     print(f"motion      {total:.1f} s total = {total / ref:.2f}x the reference  (goal: < 60 s)  "
-          + "  ".join(f"{k} {v:.1f}s" for k, v in motion.timings.items() if k != "total"))
+          + "  ".join(f"{k} {v:.1f}s" for k, v in motion.timings.items() if k not in ("total", "files")))
     print(f"files       {files:.1f} s (motion.npz, motion.bvh, motion.glb, report.json)")
     print(f"quality     steps holding {m['steps_holding']:.2f}  planted skating {m['planted_skating_cm_s']:.2f} cm/s  "
           f"max penetration {100 * m['penetration_max_m']:.1f} cm")
