@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 
 from interact import measure
+from interact.motion.evaluate import METRICS as MOTION_METRICS   # motion suites' per-sample metrics
 
 METRICS = ("non_collision", "contact", "near_contact", "requested_contact_accuracy", "penetration_max",
            "penetration_mean", "self_penetration", "text_score", "physical_stability", "root_displacement",
@@ -84,7 +85,7 @@ def aggregate(records: list[dict]) -> dict:
     out = {"samples": len(records), "ok": len(ok), "errors": len(records) - len(ok),
            "passed": sum(bool(r.get("passed")) for r in records)}
     out["pass_rate"] = out["passed"] / len(records) if records else None
-    for k in METRICS:
+    for k in METRICS + MOTION_METRICS:
         out[k] = _mean([r.get("metrics", {}).get(k) for r in ok])
     timed = [r for r in ok if "sample" in r.get("timings", {})]
     warm = [r["timings"]["sample"] for r in timed if r.get("worker", {}).get("warm")]
@@ -156,9 +157,7 @@ def write_report(out, suite, samples, records: dict, run_info: dict | None = Non
 
 
 CSV_COLUMNS = ["id", "scene", "text", "sample", "seed", "status", "passed", "checks_passed", "checks_total",
-               "failed_checks", "non_collision", "contact", "near_contact", "requested_contact_accuracy", "penetration_max",
-               "penetration_mean", "self_penetration", "text_score", "physical_stability", "root_displacement",
-               "support_share", "verified", "caption", "time_s", "optimise_s", "error"]
+               "failed_checks", *METRICS, *MOTION_METRICS, "verified", "caption", "time_s", "optimise_s", "error"]
 
 
 def _write_csv(path: Path, records: list[dict]) -> None:
@@ -174,7 +173,7 @@ def _write_csv(path: Path, records: list[dict]) -> None:
                 "status": r.get("status"), "passed": int(bool(r.get("passed"))),
                 "checks_passed": sum(bool(c.get("passed")) for c in checks), "checks_total": len(checks),
                 "failed_checks": "; ".join(_check_name_short(c) for c in checks if not c.get("passed")),
-                **{k: _fmt(m.get(k), 5) for k in METRICS},
+                **{k: _fmt(m.get(k), 5) for k in METRICS + MOTION_METRICS},
                 "verified": f"{v.get('checks_passed', '')}/{v.get('checks_total', '')}" if v else "",
                 "caption": r.get("caption", ""), "time_s": _fmt(r.get("timings", {}).get("sample"), 3),
                 "optimise_s": _fmt(r.get("timings", {}).get("optimise"), 3), "error": r.get("error") or "",
@@ -229,7 +228,15 @@ def _markdown(summary: dict, prompts: list[dict], records: list[dict], grid: boo
         lines.append(f"- last run: backend {run.get('backend')}, {run.get('workers')} worker(s), "
                      f"{run.get('ran', run.get('to_run', 0))} samples run in {run.get('wall_s', 0):.1f} s wall, "
                      f"{run.get('skipped', 0)} reused from an earlier run")
-    lines += ["", "## Overall", "", HEADER, _row("all", summary["overall"]), "", "## Per scene", "", HEADER]
+    lines += ["", "## Overall", "", HEADER, _row("all", summary["overall"])]
+    o = summary["overall"]
+    if o.get("steps_holding") is not None:   # a motion suite
+        lines += ["", "| motion | steps holding | planted skating (cm/s) | foot skating (cm/s) | max pen. (cm) | "
+                  "jerk (m/s^3) |", "|---|---:|---:|---:|---:|---:|",
+                  f"| all | {_cell(o['steps_holding'], 2)} | {_cell(o['planted_skating_cm_s'], 2)} | "
+                  f"{_cell(o['foot_skating_cm_s'], 2)} | {_cell(o['penetration_max_m'], 2, 100)} | "
+                  f"{_cell(o['jerk_m_s3'], 1)} |"]
+    lines += ["", "## Per scene", "", HEADER]
     lines += [_row(name, a) for name, a in summary["scenes"].items()]
     lines += ["", "## Per prompt", "",
               "| scene | prompt | n | pass | non-coll. | req. acc. | text | caption of the final pose (sample 0) | failing |",
