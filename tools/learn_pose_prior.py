@@ -27,12 +27,11 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from interact.body import BodyModel  # noqa: E402
-from interact.body.mocap import OBSERVED, body_joints, joint_positions, read_amc, read_asf, retarget  # noqa: E402
+from interact.body.mocap import (  # noqa: E402
+    CMU_CREDIT as CREDIT, OBSERVED, body_joints, joint_positions, read_amc, read_asf, retarget)
 from interact.body.skeleton import SMPL_BODY_JOINTS  # noqa: E402
 from interact.body.prior import PRIOR_FILE, mirror_body_pose  # noqa: E402
 
-CREDIT = ("The data used in this project was obtained from mocap.cs.cmu.edu. The database was created with "
-          "funding from NSF EIA-0196217.")
 
 
 def frames(data: Path, fps: float, pattern: str) -> tuple[dict, list]:

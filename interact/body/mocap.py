@@ -26,6 +26,8 @@ import numpy as np
 from interact.errors import InteractError
 
 INCH = 0.0254
+CMU_CREDIT = ("The data used in this project was obtained from mocap.cs.cmu.edu. The database was created with "
+              "funding from NSF EIA-0196217.")
 Y_UP_TO_Z_UP = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])  # +90 degrees about X
 
 # where each body joint sits on the CMU skeleton: the END of the named bone ("root": the hips' centre)

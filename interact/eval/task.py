@@ -79,21 +79,12 @@ def evaluate_sample(sample: dict, draw=None) -> dict:
     try:
         from interact import __version__
         from interact.optim.config import OptimConfig
-        from interact.body import BodyModel
         from interact.optim.run import optimise
-        from interact.scene import Scene
 
         record["interact_version"] = __version__
         timings = {}
         t = time.perf_counter()
-        body = _CACHE["bodies"].get(sample["body"])
-        if body is None:
-            body = _CACHE["bodies"][sample["body"]] = BodyModel.load(sample["body"])
-        placement = sample.get("placement") or {}
-        where = (sample["scene"], json.dumps(placement, sort_keys=True))
-        scene = _CACHE["scenes"].get(where)
-        if scene is None:
-            scene = _CACHE["scenes"][where] = Scene.load(sample["scene"], **placement)
+        body, scene = _inputs(sample)
         timings["load"] = time.perf_counter() - t
         cfg = OptimConfig.from_dict(sample["config"])
         n_grids = len(scene.sdf_stats)
@@ -158,19 +149,10 @@ def evaluate_motion_sample(sample: dict) -> dict:
     files = {}
     try:
         from interact import __version__
-        from interact.body import BodyModel
         from interact.motion.evaluate import run_motion_sample
-        from interact.scene import Scene
 
         record["interact_version"] = __version__
-        body = _CACHE["bodies"].get(sample["body"])
-        if body is None:
-            body = _CACHE["bodies"][sample["body"]] = BodyModel.load(sample["body"])
-        placement = sample.get("placement") or {}
-        where = (sample["scene"], json.dumps(placement, sort_keys=True))
-        scene = _CACHE["scenes"].get(where)
-        if scene is None:
-            scene = _CACHE["scenes"][where] = Scene.load(sample["scene"], **placement)
+        body, scene = _inputs(sample)
         fields, files = run_motion_sample(sample, body=body, scene=scene)
         record.update(fields)
     except Exception as exc:  # recorded, the run goes on
@@ -205,6 +187,22 @@ def sample_passed(record: dict) -> bool:
 
 def _num(x):
     return None if x is None else float(x)
+
+
+def _inputs(sample: dict):
+    """The sample's body model and scene (placed as the suite says), each loaded once per process."""
+    from interact.body import BodyModel
+    from interact.scene import Scene
+
+    body = _CACHE["bodies"].get(sample["body"])
+    if body is None:
+        body = _CACHE["bodies"][sample["body"]] = BodyModel.load(sample["body"])
+    placement = sample.get("placement") or {}
+    where = (sample["scene"], json.dumps(placement, sort_keys=True))
+    scene = _CACHE["scenes"].get(where)
+    if scene is None:
+        scene = _CACHE["scenes"][where] = Scene.load(sample["scene"], **placement)
+    return body, scene
 
 
 def crashed(sample: dict, message: str) -> dict:
