@@ -2,10 +2,11 @@
 angles (no optimiser): a pose from the seed postures, turned into the world and lowered until a
 named body part rests at a height."""
 
-import os
 
 import numpy as np
 import pytest
+
+from tests.cache import private_cache  # noqa: F401  (a fresh cache folder for the session)
 import torch
 from scipy.spatial.transform import Rotation
 
@@ -16,17 +17,6 @@ from interact.scene import Scene
 Y_UP_TO_Z_UP = Rotation.from_euler("x", 90, degrees=True)   # the model's +Y up -> the world's +Z up
 
 
-@pytest.fixture(scope="session", autouse=True)
-def private_cache(tmp_path_factory):
-    """SDF grids and convex decompositions go to a fresh folder for this session."""
-    old = os.environ.get("INTERACT_CACHE_DIR")
-    root = tmp_path_factory.mktemp("interact_cache")
-    os.environ["INTERACT_CACHE_DIR"] = str(root)
-    yield root
-    if old is None:
-        os.environ.pop("INTERACT_CACHE_DIR", None)
-    else:
-        os.environ["INTERACT_CACHE_DIR"] = old
 
 
 @pytest.fixture(scope="session")

@@ -1,23 +1,13 @@
 """Scene tests share one private SDF cache and the grids they build (session fixtures)."""
 
-import os
 
 import numpy as np
 import pytest
+
+from tests.cache import private_cache  # noqa: F401  (a fresh cache folder for the session)
 import trimesh
 
 
-@pytest.fixture(scope="session", autouse=True)
-def private_cache(tmp_path_factory):
-    """Point the SDF cache at a fresh folder for this session (restored afterwards)."""
-    old = os.environ.get("INTERACT_CACHE_DIR")
-    root = tmp_path_factory.mktemp("interact_cache")
-    os.environ["INTERACT_CACHE_DIR"] = str(root)
-    yield root
-    if old is None:
-        os.environ.pop("INTERACT_CACHE_DIR", None)
-    else:
-        os.environ["INTERACT_CACHE_DIR"] = old
 
 
 from tests.scene.analytic import BOX, BOX_C, SPHERE_C, SPHERE_R
