@@ -155,3 +155,33 @@ def test_the_learnt_prior_prefers_poses_people_take():
         prior(x).sum().backward()
         opt.step()
     assert (prior(x).detach() < 0.5 * before).all()
+
+
+def test_a_real_cmu_walk_reads_and_retargets(body):
+    """2 s of CMU clip 02_01 (walking, shipped in tests/body/data with its credit): a person's height
+    and walking speed come out of the reader, and the retargeted body walks with straight-ish,
+    alternating legs."""
+    from pathlib import Path
+
+    from interact.body.mocap import body_joints
+
+    data = Path(__file__).parent / "data"
+    sk = read_asf(data / "cmu_02.asf.gz")
+    motion = read_amc(data / "cmu_02_01_first240.amc.gz", sk)
+    J = body_joints(joint_positions(sk, motion))
+    assert len(J["pelvis"]) == 240
+    assert 0.85 < np.median(J["pelvis"][:, 2]) < 1.1                          # hips about a metre up
+    assert 1.35 < np.median(J["head"][:, 2] - np.minimum(J["left_ankle"][:, 2], J["right_ankle"][:, 2])) < 1.7
+    speed = np.linalg.norm(J["pelvis"][-1, :2] - J["pelvis"][0, :2]) / 2.0    # 120 fps
+    assert 0.8 < speed < 1.8                                                  # a walk, m/s
+    step = {k: v[::20] for k, v in J.items()}
+    fit = retarget(body, step, iters=250)
+    names = list(body.joint_names)
+    knee = fit["body_pose"].reshape(-1, 21, 3)[:, names.index("left_knee") - 1]
+    assert np.degrees(np.linalg.norm(knee, axis=1)).max() > 20                 # the knee bends in the swing
+    with torch.no_grad():
+        out = body(**{k: torch.as_tensor(v) for k, v in fit.items()}).joints.numpy()
+    ahead = out[:, names.index("left_ankle"), :2] - out[:, names.index("right_ankle"), :2]
+    direction = (J["pelvis"][-1, :2] - J["pelvis"][0, :2]) / (2.0 * speed)
+    lead = ahead @ direction
+    assert lead.max() > 0.1 and lead.min() < -0.1                             # the feet take turns in front
