@@ -63,11 +63,18 @@ def git_revision() -> str | None:
 def evaluate_sample(sample: dict, draw=None) -> dict:
     """Run one sample (a `Sample.to_dict()`); never raises for a failing sample: the error is
     in the record. Returns {"record": dict, "files": {name: bytes}}. `draw(result, folder)` adds
-    the result folder's pictures (`Result.save`'s hook)."""
+    the result folder's pictures (`Result.save`'s hook). A motion suite's sample (`kind: motion`)
+    runs `interact animate` instead (`interact.motion.evaluate`)."""
+    if sample.get("kind") == "motion":
+        return _task(sample, _motion_work, kind="motion")
+    return _task(sample, lambda s, record: _pose_work(s, record, draw))
+
+
+def _task(sample: dict, work, kind: str | None = None) -> dict:
+    """The record around one sample's `work(sample, record) -> files`: its identity, the worker,
+    the status (an exception is recorded, not raised), whether it passed and its timings."""
     import torch
 
-    if sample.get("kind") == "motion":
-        return evaluate_motion_sample(sample)
     torch.set_num_threads(1)
     t0 = time.perf_counter()
     warm = _CACHE["done"] > 0
@@ -75,56 +82,13 @@ def evaluate_sample(sample: dict, draw=None) -> dict:
     record = {k: sample[k] for k in ("id", "key", "prompt_index", "sample_index", "scene", "text", "seed", "tags")}
     record.update(version=RECORD_VERSION, status="ok", error=None, code=code_digest(),
                   worker={"host": socket.gethostname(), "pid": os.getpid(), "warm": warm})
-    files = {}
+    if kind is not None:
+        record["kind"] = kind
     try:
         from interact import __version__
-        from interact.optim.config import OptimConfig
-        from interact.optim.run import optimise
 
         record["interact_version"] = __version__
-        timings = {}
-        t = time.perf_counter()
-        body, scene = _inputs(sample)
-        timings["load"] = time.perf_counter() - t
-        cfg = OptimConfig.from_dict(sample["config"])
-        n_grids = len(scene.sdf_stats)
-        result = optimise(sample["text"], scene, body=body, config=cfg, seed=sample["seed"])
-        t = time.perf_counter()
-        from interact.physics.stability import evaluate_physics
-
-        physics = evaluate_physics(result, rerank_first=cfg.physics)   # --physics re-ranks the result first
-        timings["physics"] = time.perf_counter() - t
-        record["timings_optimise"] = {k: round(float(v), 4) for k, v in result.timings.items()}
-        t = time.perf_counter()
-        record["checks"] = _run_checks(sample["checks"], result)
-        timings["checks"] = time.perf_counter() - t
-        best = result.best
-        record["metrics"] = {k: _num(best.get(k)) for k in ("non_collision", "contact", "penetration_max",
-                                                            "penetration_mean", "self_penetration",
-                                                            "requested_contact_accuracy",
-                                                            "text_score")}
-        import numpy as np
-
-        sdf = np.asarray(scene.sdf(result.vertices))
-        record["metrics"]["near_contact"] = float(np.any(sdf <= NEAR_CONTACT))
-        record["metrics"]["min_sdf"] = float(sdf.min())
-        record["metrics"].update(physics.pop("metrics"))
-        record["physics"] = physics
-        record["verification"] = {"checks_passed": best["checks_passed"], "checks_total": best["checks_total"],
-                                  "relations": best["relations"], "posecodes": best["posecodes"]}
-        record["caption"] = result.caption
-        record["warnings"] = list(result.warnings)
-        record["intent"] = result.intent.to_dict()
-        t = time.perf_counter()
-        with tempfile.TemporaryDirectory(prefix="interact-eval-") as tmp:
-            folder = result.save(Path(tmp) / "result", draw=draw)
-            files = {p.name: p.read_bytes() for p in sorted(folder.iterdir()) if p.is_file()}
-        timings["save"] = time.perf_counter() - t
-        built = [g for g in scene.sdf_stats[n_grids:] if not g.get("cached")]
-        timings["sdf_build"] = float(sum(g.get("seconds", 0.0) for g in built))   # first use on this machine
-        timings["optimise"] = float(result.timings.get("total", 0.0))
-        timings["preview"] = float(result.timings.get("preview", 0.0))
-        record["timings"] = timings
+        files = work(sample, record)
     except Exception as exc:  # recorded, the run goes on
         record.update(status="error", error=f"{type(exc).__name__}: {exc}", traceback=traceback.format_exc())
         files = {}
@@ -134,34 +98,64 @@ def evaluate_sample(sample: dict, draw=None) -> dict:
     return {"record": record, "files": files}
 
 
-def evaluate_motion_sample(sample: dict) -> dict:
-    """A motion suite's sample (`kind: motion`): `interact animate`, its motion checks and metrics
-    (`interact.motion.evaluate`); the same record layout, motion.npz etc. as the sample's files."""
-    import torch
+def _pose_work(sample: dict, record: dict, draw) -> dict:
+    """Optimise, run the suite's checks and the physics check; fill `record`; the result files."""
+    from interact.optim.config import OptimConfig
+    from interact.optim.run import optimise
 
-    torch.set_num_threads(1)
-    t0 = time.perf_counter()
-    warm = _CACHE["done"] > 0
-    _CACHE["done"] += 1
-    record = {k: sample[k] for k in ("id", "key", "prompt_index", "sample_index", "scene", "text", "seed", "tags")}
-    record.update(version=RECORD_VERSION, status="ok", error=None, code=code_digest(), kind="motion",
-                  worker={"host": socket.gethostname(), "pid": os.getpid(), "warm": warm})
-    files = {}
-    try:
-        from interact import __version__
-        from interact.motion.evaluate import run_motion_sample
+    timings = {}
+    t = time.perf_counter()
+    body, scene = _inputs(sample)
+    timings["load"] = time.perf_counter() - t
+    cfg = OptimConfig.from_dict(sample["config"])
+    n_grids = len(scene.sdf_stats)
+    result = optimise(sample["text"], scene, body=body, config=cfg, seed=sample["seed"])
+    t = time.perf_counter()
+    from interact.physics.stability import evaluate_physics
 
-        record["interact_version"] = __version__
-        body, scene = _inputs(sample)
-        fields, files = run_motion_sample(sample, body=body, scene=scene)
-        record.update(fields)
-    except Exception as exc:  # recorded, the run goes on
-        record.update(status="error", error=f"{type(exc).__name__}: {exc}", traceback=traceback.format_exc())
-        files = {}
-    record["passed"] = sample_passed(record)
-    record.setdefault("timings", {})["sample"] = time.perf_counter() - t0
-    record["timings"] = {k: round(float(v), 4) for k, v in record["timings"].items()}
-    return {"record": record, "files": files}
+    physics = evaluate_physics(result, rerank_first=cfg.physics)   # --physics re-ranks the result first
+    timings["physics"] = time.perf_counter() - t
+    record["timings_optimise"] = {k: round(float(v), 4) for k, v in result.timings.items()}
+    t = time.perf_counter()
+    record["checks"] = _run_checks(sample["checks"], result)
+    timings["checks"] = time.perf_counter() - t
+    best = result.best
+    record["metrics"] = {k: _num(best.get(k)) for k in ("non_collision", "contact", "penetration_max",
+                                                        "penetration_mean", "self_penetration",
+                                                        "requested_contact_accuracy",
+                                                        "text_score")}
+    import numpy as np
+
+    sdf = np.asarray(scene.sdf(result.vertices))
+    record["metrics"]["near_contact"] = float(np.any(sdf <= NEAR_CONTACT))
+    record["metrics"]["min_sdf"] = float(sdf.min())
+    record["metrics"].update(physics.pop("metrics"))
+    record["physics"] = physics
+    record["verification"] = {"checks_passed": best["checks_passed"], "checks_total": best["checks_total"],
+                              "relations": best["relations"], "posecodes": best["posecodes"]}
+    record["caption"] = result.caption
+    record["warnings"] = list(result.warnings)
+    record["intent"] = result.intent.to_dict()
+    t = time.perf_counter()
+    with tempfile.TemporaryDirectory(prefix="interact-eval-") as tmp:
+        folder = result.save(Path(tmp) / "result", draw=draw)
+        files = {p.name: p.read_bytes() for p in sorted(folder.iterdir()) if p.is_file()}
+    timings["save"] = time.perf_counter() - t
+    built = [g for g in scene.sdf_stats[n_grids:] if not g.get("cached")]
+    timings["sdf_build"] = float(sum(g.get("seconds", 0.0) for g in built))   # first use on this machine
+    timings["optimise"] = float(result.timings.get("total", 0.0))
+    timings["preview"] = float(result.timings.get("preview", 0.0))
+    record["timings"] = timings
+    return files
+
+
+def _motion_work(sample: dict, record: dict) -> dict:
+    from interact.motion.evaluate import run_motion_sample
+
+    body, scene = _inputs(sample)
+    fields, files = run_motion_sample(sample, body=body, scene=scene)
+    record.update(fields)
+    return files
 
 
 def _run_checks(checks: list, result) -> list[dict]:
