@@ -94,8 +94,6 @@ class OptimConfig:
         path = Path(name_or_path)
         if not path.suffix:
             path = CONFIG_DIR / f"{name_or_path}.yaml"
-            if not path.exists() and name_or_path == "default":
-                return cls()  # the built-in defaults (an installed package may not ship configs/)
         if not path.exists():
             raise InteractError(f"config {name_or_path!r} not found; use a preset (default, fast, quality) "
                                 "or a YAML file path")

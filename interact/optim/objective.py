@@ -102,8 +102,10 @@ class Objective:
         self.margin = torch.as_tensor(margin if vertex_ids is None else margin[vertex_ids], device=dev)
         soles = position[problem.sole_ids]
         self.soles = torch.as_tensor(soles[soles >= 0], device=dev)
-        mass = vertex_masses(problem.body, vertex_ids)
-        self.mass = torch.as_tensor(mass / mass.sum(), dtype=torch.float32, device=dev)   # (V',) sums to 1
+        self.mass = None      # (V',) mass shares summing to 1: only a body on its feet needs them
+        if problem.posture in STANDING and len(self.soles):
+            mass = vertex_masses(problem.body, vertex_ids)
+            self.mass = torch.as_tensor(mass / mass.sum(), dtype=torch.float32, device=dev)
         self.directions = DIRECTIONS.to(dev)
         self.limits = joint_limits().to(dev)
         self.prior = pose_prior(str(dev)) if self.w.prior > 0 else None
