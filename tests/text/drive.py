@@ -13,6 +13,7 @@ import torch
 from tests.text.text_poses import SLOT, world_orient
 
 TOUCH_OK = 0.02   # metres on the full mesh (the report's contact tolerance)
+SETTLE = 0.6      # share of the iterations at the full step; the rest decays it to a tenth
 
 
 def seated_pose(B: int) -> torch.Tensor:
@@ -24,7 +25,7 @@ def seated_pose(B: int) -> torch.Tensor:
     return bp
 
 
-def drive(model, phrases: list[str], start: torch.Tensor, iters: int = 100, lr: float = 0.05):
+def drive(model, phrases: list[str], start: torch.Tensor, iters: int = 100, lr: float = 0.08):
     """Optimise one body per phrase from `start` (B, 63). Returns (body_pose, [rows]) where each row
     says which posecodes and touches hold on the full mesh."""
     from interact.body.prior import joint_limits, limit_penalty
@@ -46,17 +47,23 @@ def drive(model, phrases: list[str], start: torch.Tensor, iters: int = 100, lr: 
     local = [(b, torch.as_tensor([where[int(i)] for i in sa]), torch.as_tensor([where[int(i)] for i in ss]))
              for b, _, _, _, _, sa, ss in touches]
     shaped = model.shaped(vertex_ids=ids)
-    capsules = SelfContact(model)
+    # capsules as the optimiser builds them: per body, those carrying its touching skin not compared
+    exempt = {}
+    for b, _, _, a, s, _, _ in touches:
+        exempt.setdefault(b, []).append((a, s))
+    capsules = [SelfContact(model, touching=exempt.get(b, ())) for b in range(B)]
     limits = joint_limits()
     go = world_orient(torch.linspace(0.0, 6.0, B))
     bp = start.clone().requires_grad_(True)
     opt = torch.optim.Adam([bp], lr=lr)
-    for _ in range(iters):
+    for k in range(iters):
+        late = max(0.0, (k - SETTLE * iters) / ((1.0 - SETTLE) * iters))   # settle over the last 40%
+        opt.param_groups[0]["lr"] = lr * (0.1 + 0.45 * (1.0 + math.cos(math.pi * late)))
         out = shaped(body_pose=bp, global_orient=go)
         loss = sum(s.loss(out.joints[i:i + 1]).sum() for i, s in enumerate(scores) if s.posecodes)
         for b, a, s in local:
             loss = loss + 60.0 * torch.relu(soft_closest(out.vertices[b, a], out.vertices[b, s]) - 0.004)
-        loss = loss + 1000.0 * capsules(out.joints).sum() + 30.0 * limit_penalty(bp, limits).sum() + 0.01 * bp.pow(2).sum()
+        loss = loss + 1000.0 * sum(c(out.joints[b:b + 1]).sum() for b, c in enumerate(capsules)) + 30.0 * limit_penalty(bp, limits).sum() + 0.01 * bp.pow(2).sum()
         opt.zero_grad()
         loss.backward()
         opt.step()
