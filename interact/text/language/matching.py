@@ -89,7 +89,9 @@ class Matcher:
         for group in merged:
             text = prompt[group[0].start:group[-1].end]
             tokens, mentions = [], []
-            for f in group:
+            for k, f in enumerate(group):
+                if k and f.connector == "with":   # the split word is kept: "... the shin with the right hand"
+                    tokens.append("with")
                 off = len(tokens)
                 tokens += f.tokens
                 mentions += [replace(m, start=m.start + off, end=m.end + off) for m in f.mentions]

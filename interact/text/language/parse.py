@@ -332,8 +332,8 @@ def _find_actions(st: _State) -> list:
 def _accept_actions(st: _State, found: list) -> None:
     """Keep the actions that fit the prompt: their posture goes with the chosen one, and a clause
     that names its own self-contact keeps an action only if it moves the same part ("left foot
-    on the right thigh" is not "hand on the thigh"). Their touches become self-contacts; what
-    is still not understood gets the three nearest actions."""
+    on the right thigh" is not "hand on the thigh"). Their touches become self-contacts, unless
+    the clause states its own; what is still not understood gets the three nearest actions."""
     intent = st.intent
     explicit = list(intent.self_contacts)
     for a in found:
@@ -344,10 +344,12 @@ def _accept_actions(st: _State, found: list) -> None:
         said = [x for x in explicit if x.clause in a.clause or a.clause in x.clause]
         if said and a.touches and not {family(b) for b, _ in a.touches} & {family(x.body_part) for x in said}:
             continue
+        if any(x.apart for x in said):   # "the hands away from the face" is no action that touches it
+            continue
         intent.actions.append({"action": a.action, "clause": a.clause, "matched": a.matched,
                                "similarity": round(a.similarity, 4), "side": a.side})
         have = {x.body_part for x in explicit}
-        for body_part, surface in a.touches:
+        for body_part, surface in ([] if said else a.touches):   # a clause that says its contacts has those
             if body_part not in have and not any((x.body_part, x.surface) == (body_part, surface)
                                                  for x in intent.self_contacts):
                 intent.self_contacts.append(SelfContact(body_part, surface, False, a.clause, "action"))

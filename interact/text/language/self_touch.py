@@ -1,16 +1,18 @@
 """Self-contacts in words: "hands on the knees", "covering the eyes with both hands", "right foot
 on the left knee", "not touching the face". Rules over a clause's body-part mentions:
 
-- the subject is the part after "with" ("... with both hands"), else the first part that moves
-  (a hand, foot, knee, elbow...), else the first; the surface is the next other part, and it
-  must be linked to the subject by a preposition ("on", "to", "behind"...) or the clause must
-  have a touching verb ("covering", "scratching"...), so "on hands and knees" touches nothing;
+- the subject is the part after "with" ("gripping the shoulder with the right hand": the
+  instrument, which links it to the surface), else the first part that moves (a hand, foot,
+  knee, elbow...), else the first; the surface is the next other part, and it must be linked to
+  the subject by "with", a preposition ("on", "to", "behind"...) or a touching verb ("covering",
+  "scratching"...), so "on hands and knees" touches nothing;
+- "the back of the neck", "the top of the head": the region is the part that follows;
 - one part and a touching verb: the hands do it ("scratching the head", "covering the eyes");
 - plural hands with "together" ("palms pressed together"): one hand on the other;
 - sides: the words' own; "other"/"opposite" or a part of the same limb ("foot on the knee",
   "hand on the elbow") takes the other side; both subjects on a plural surface pair up by side
   ("hands on the knees": each hand on its own knee); no side word: the right, or both for plurals;
-- negation: the parts must stay apart.
+- negation, or "away from" / "off" between the two: the parts must stay apart.
 """
 
 from __future__ import annotations
@@ -30,8 +32,12 @@ LINKS = frozenset({"on", "onto", "upon", "to", "against", "over", "behind", "aro
 TOUCH_VERBS = frozenset("""cover covers covering touch touches touching scratch scratches scratching rub rubs rubbing
     hold holds holding cup cups cupping clutch clutches clutching stroke strokes stroking pat pats patting tap taps
     tapping massage massages massaging hug hugs hugging clasp clasps clasping grab grabs grabbing grasp grasps
-    grasping cradle cradles cradling press presses pressing pressed resting rests""".split())
-PLACES = frozenset({"front", "near", "next", "above", "below", "beside", "away", "from", "beyond", "past"})
+    grasping cradle cradles cradling press presses pressing pressed resting rests grip grips gripping gripped
+    squeeze squeezes squeezing slap slaps slapping lay lays laying place places placing placed put puts putting
+    prop props propping propped shield shields shielding tuck tucks tucking wrap wraps wrapping""".split())
+PLACES = frozenset({"front", "near", "next", "above", "below", "beside", "beyond", "past"})
+APART = frozenset({"away", "off", "clear"})   # "hands away from the face": kept apart
+OF = frozenset({"of", "the", "his", "her", "their", "my", "your"})
 TOGETHER = frozenset({"together", "clasped", "joined", "interlaced", "interlocked"})
 BOTH_HANDED = frozenset({"covering", "hugging", "cupping", "clasping", "cradling", "holding"})
 OTHER = {"left": "right", "right": "left"}
@@ -69,6 +75,10 @@ def read(tokens: list[str], bodies: list[Mention], negated: bool, clause: str) -
     """The self-contacts a clause with no scene object asks for (empty when none)."""
     words = set(tokens)
     verb = bool(words & TOUCH_VERBS)
+    # "the back of the neck": a part named as a region of the next one is that one
+    bodies = [b for k, b in enumerate(bodies) if not (
+        k + 1 < len(bodies) and "of" in tokens[b.end:bodies[k + 1].start]
+        and set(tokens[b.end:bodies[k + 1].start]) <= OF)]
     if not bodies:
         return []
     m = bodies[0]
@@ -89,9 +99,11 @@ def read(tokens: list[str], bodies: list[Mention], negated: bool, clause: str) -
         surface = after[0] if after else rest[0]
         lo, hi = sorted((subject.end, surface.start)) if surface.start > subject.start else (surface.end, subject.start)
         between = set(tokens[lo:hi])
-        if between & PLACES:   # "in front of the chest", "near the face": where, not a touch
+        if between & APART:   # "the hands away from the face"
+            negated = True
+        elif between & PLACES:   # "in front of the chest", "near the face": where, not a touch
             return []
-        linked = bool(between & LINKS)
+        linked = bool(between & LINKS) or subject in with_ or bool(between & APART)
         if not (linked or verb) or subject.base == surface.base and not (linked and surface.side):
             return []
     out = []

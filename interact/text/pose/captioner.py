@@ -1,11 +1,13 @@
 """Rule captions of a pose from its posecodes: what the body does, in words.
 
     describe(joints)            -> [(posecode id, text, truth)] of the posecodes that hold (pose 0)
-    caption(joints, seed=0)     -> one sentence per pose (str for one pose, list for a batch)
+    caption(joints, seed=0, touches=None) -> one sentence per pose (str for one pose, list for a batch)
 
 Captions vary (templates, synonyms, order, which facts are mentioned) with the seed, and merge a
-left/right pair into one plural phrase ("both knees are bent"). The same phrases double as the
-report's "what the body does".
+left/right pair into one plural phrase ("both knees are bent"). Given the self-contacts of each
+pose (`text.pose.touches.detect` on its mesh), a caption also says where the hands rest and names
+the library action the pose performs ("A person is saluting, ..."), when one holds. The same
+phrases double as the report's "what the body does".
 """
 
 from __future__ import annotations
@@ -203,7 +205,62 @@ def describe(joints, threshold: float = HOLD, index: int = 0) -> list[tuple[str,
     return out
 
 
-def _caption_one(held: dict[str, float], rng: random.Random, max_facts: int) -> str:
+def performed_actions(held: dict[str, float], touches) -> list[tuple[str, str]]:
+    """(action name, acting side) of every library action whose posecodes hold and whose touches
+    are all among `touches`, the most specific first (most requirements)."""
+    from interact.text.pose.actions import SIDES, load
+
+    touched = set(map(tuple, touches))
+    found = []
+    for a in load().values():
+        sides = SIDES if any("{" in x for x in a.posecodes + tuple(t for pair in a.touches for t in pair)) else (a.side,)
+        for s in sides:
+            ids, need = a.resolve(s)
+            if (ids or need) and all(i in held for i in ids) and all(t in touched for t in need):
+                found.append((len(ids) + 2 * len(need), a.name, s))
+                break
+    found.sort(key=lambda r: -r[0])
+    return [(name, s) for _, name, s in found]
+
+
+def _touch_facts(touches, rng: random.Random) -> list[str]:
+    from interact.text.pose.touches import both_phrases, phrases, region
+
+    seen, touched = set(), []
+    for t in map(tuple, touches):   # closest first: one touch per region of the body
+        if region(*t) not in seen:
+            seen.add(region(*t))
+            touched.append(t)
+    out, done = [], set()
+    for part, surf in touched:
+        if (part, surf) in done:
+            continue
+        done.add((part, surf))
+        if part.startswith("left_") and surf.startswith("left_"):
+            twin = ("right_" + part[5:], "right_" + surf[5:])
+            if twin in set(touched):
+                done.add(twin)
+                out.append(rng.choice(both_phrases(part[5:], surf[5:])))
+                continue
+        out.append(rng.choice(phrases(part, surf)))
+    return out
+
+
+def _action_head(name: str, subject: str, rng: random.Random, phrasings: dict[str, list[str]] | None) -> str:
+    from interact.text.pose.actions import load
+
+    options = (phrasings or {}).get(name) or list(load()[name].phrases)
+    phrase = rng.choice(options)
+    first = phrase.split(" ", 1)[0]
+    if first.endswith("ing") or first in ("in", "on", "a", "an"):
+        return f"{subject} is {phrase}"
+    return f"{subject} poses, {phrase}"
+
+
+def _caption_one(held: dict[str, float], rng: random.Random, max_facts: int, touches=(),
+                 phrasings: dict[str, list[str]] | None = None) -> str:
+    actions = performed_actions(held, touches) if touches is not None else []
+    touch_facts = _touch_facts(touches or (), rng)
     postures = [k for k in held if pc.POSECODES[k].kind == "posture"]
     covered = set()
     body_postures, facts_p = [], []
@@ -238,10 +295,15 @@ def _caption_one(held: dict[str, float], rng: random.Random, max_facts: int) -> 
         if rng.random() < _salience(k):
             rest.append(rng.choice(one))
     rng.shuffle(rest)
-    facts = list(dict.fromkeys(facts_p + rest))  # no phrase twice
+    rng.shuffle(touch_facts)
+    facts = list(dict.fromkeys(touch_facts[:2] + facts_p + rest))  # no phrase twice; touches are telling
     facts = facts[: max(1, max_facts)] if facts else []
     subject = rng.choice(SUBJECTS)
-    if body_postures:
+    if actions and rng.random() < 0.85:
+        head = _action_head(actions[0][0], subject, rng, phrasings)
+        if body_postures and rng.random() < 0.5:
+            head += f" while {rng.choice(body_postures)}"
+    elif body_postures:
         head = f"{subject} is {' and '.join(body_postures[:2])}"
     elif facts:
         head = f"{subject} poses"
@@ -260,13 +322,18 @@ def _caption_one(held: dict[str, float], rng: random.Random, max_facts: int) -> 
     return f"{head}{rng.choice(connectors) or ', '}{tail}."
 
 
-def caption(joints, seed: int | None = 0, max_facts: int = 5, threshold: float = HOLD):
-    """A sentence describing each pose (str for one pose, list of str for a batch)."""
+def caption(joints, seed: int | None = 0, max_facts: int = 5, threshold: float = HOLD, touches=None,
+            phrasings: dict[str, list[str]] | None = None):
+    """A sentence describing each pose (str for one pose, list of str for a batch).
+
+    `touches`: per pose, the (part, surface) self-contacts that hold (`touches.detect`); with them
+    the caption says where the hands rest and names a library action the pose performs.
+    `phrasings`: action name -> phrasings to name it by (default: the library's own)."""
     single = torch.as_tensor(joints).dim() == 2 or torch.as_tensor(joints).shape[0] == 1
     t = _truths(joints)
     out = []
     for b in range(t.shape[0]):
         rng = random.Random(None if seed is None else seed * 1000003 + b)
         held = {pc.IDS[i]: float(t[b, i]) for i in torch.nonzero(t[b] > threshold).flatten().tolist()}
-        out.append(_caption_one(held, rng, max_facts))
+        out.append(_caption_one(held, rng, max_facts, None if touches is None else touches[b], phrasings))
     return out[0] if single else out

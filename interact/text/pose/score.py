@@ -309,13 +309,17 @@ def _clauses(phrase: str) -> list[str]:
 
 
 def _neutral(clause: str) -> tuple[str, str | None, bool]:
-    """(clause without side/negation words, side or None, negated)."""
+    """(clause without side/negation words, side or None, negated). The side is the first side
+    word's, or the one after "with" (the instrument)."""
     words = _words(clause)
     side, negated, keep = None, False, []
+    # the instrument's side acts: "gripping the left shoulder with the right hand" is a right-handed action
+    instrument = next((SIDE_WORDS[w] for i, w in enumerate(words) if w in SIDE_WORDS and "with" in words[max(0, i - 2):i]),
+                      None)
     for i, w in enumerate(words):
         if w in SIDE_WORDS:
             s = SIDE_WORDS[w]
-            side = side or s
+            side = side or instrument or s
             continue
         if w in NEGATIONS or w.endswith("n't"):
             negated = True

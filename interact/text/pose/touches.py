@@ -1,0 +1,142 @@
+"""Self-contacts read off posed meshes: which body part rests on which body surface.
+
+    detect(model, vertices)            -> [[(part, surface), ...] per pose] of the CANDIDATES that touch
+                                          (a list of hand, foot and knee rests, and every action's touches)
+    phrases(part, surface)             -> caption phrasings ("the right hand is on the chin")
+
+The captioner mentions them, so the learned pose-text model is trained on captions that say where
+the hands rest, and the report's "what the body does" says it too. Each surface is an even sample
+of its vertices (`body.self_contact.surface`); a touch holds when the two samples come within
+TOUCH_TOL of each other, which on the full mesh is the report's 2 cm contact tolerance.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+
+SIDES = ("left", "right")
+OTHER = {"left": "right", "right": "left"}
+TOUCH_TOL = 0.025        # metres between the two samples (a sample is up to ~1 cm off the nearest vertex)
+PART_SAMPLE, SURFACE_SAMPLE = 60, 160
+
+# the surfaces a hand rests on, as (surface, needs the hand's own side "s" / the other side "o" / none)
+_HAND_ON = ("head", "forehead", "eyes", "mouth", "chin", "{s}_ear", "neck", "chest", "belly", "{o}_shoulder",
+            "{s}_hip", "{s}_thigh", "{s}_knee", "{o}_knee", "{s}_shin", "{s}_foot", "lower_back", "{o}_elbow")
+
+
+def _candidates() -> tuple[tuple[str, str], ...]:
+    out = []
+    for s in SIDES:
+        f = lambda t: t.format(s=s, o=OTHER[s])  # noqa: E731
+        out += [(f"{s}_hand", f(t)) for t in _HAND_ON]
+        out += [(f"{s}_foot", f("{o}_knee")), (f"{s}_foot", f("{o}_thigh")), (f"{s}_knee", "chest"),
+                (f"{s}_thigh", f("{o}_knee"))]
+    out.append(("left_palm", "right_palm"))
+    from interact.text.pose.actions import load   # every touch an action needs, so actions can be named
+
+    for a in load().values():
+        for s in SIDES:
+            out += list(a.resolve(s)[1])
+    return tuple(dict.fromkeys(out))
+
+
+CANDIDATES = _candidates()
+
+_NAMES = {"lower_back": "lower back", "head": "head", "palm": "palm"}
+
+
+def _words(name: str) -> str:
+    side, _, base = name.partition("_") if name.startswith(SIDES) else ("", "", name)
+    base = _NAMES.get(base, base.replace("_", " "))
+    return f"{side} {base}".strip()
+
+
+def phrases(part: str, surface: str) -> list[str]:
+    """Caption phrasings of one touch."""
+    if (part, surface) == ("left_palm", "right_palm"):
+        return ["the palms are pressed together", "palms together", "the palms touch each other"]
+    p, s = _words(part), _words(surface)
+    if part.endswith("_hand"):
+        return [f"the {p} is on the {s}", f"{p} resting on the {s}", f"the {p} touches the {s}"]
+    if part.endswith("_knee"):
+        return [f"the {p} is drawn to the {s}", f"{p} pulled up to the {s}"]
+    if part.endswith("_thigh"):
+        return [f"the {p} rests on the {s}", f"the {p} is crossed over the {s}"]
+    return [f"the {p} rests on the {s}", f"{p} resting on the {s}"]
+
+
+def both_phrases(part_base: str, surface_base: str) -> list[str]:
+    """When both sides touch alike ("both hands are on the knees")."""
+    s = _NAMES.get(surface_base, surface_base.replace("_", " "))
+    plural = {"knee": "knees", "thigh": "thighs", "hip": "hips", "shin": "shins", "foot": "feet", "ear": "ears",
+              "shoulder": "shoulders", "elbow": "elbows"}.get(surface_base, s)
+    if part_base == "hand":
+        return [f"both hands are on the {plural}", f"hands resting on the {plural}", f"the hands touch the {plural}"]
+    return [f"both {part_base}s rest on the {plural}"]
+
+
+class _Samples:
+    """Even vertex samples of every candidate's two surfaces, cached per model."""
+
+    def __init__(self, model, pairs):
+        from interact.body.self_contact import surface
+        from interact.body.subset import even_subset
+
+        v = model.v_template.cpu().numpy()
+        self.pairs = tuple(pairs)
+        cache: dict[tuple[str, int], np.ndarray] = {}
+
+        def sample(name, n):
+            if (name, n) not in cache:
+                ids = surface(model, name)
+                cache[(name, n)] = ids[even_subset(v[ids], n)]
+            return cache[(name, n)]
+
+        self.a = [torch.as_tensor(sample(p, PART_SAMPLE)) for p, _ in self.pairs]
+        self.b = [torch.as_tensor(sample(s, SURFACE_SAMPLE)) for _, s in self.pairs]
+
+
+def gaps(model, vertices: torch.Tensor, pairs=CANDIDATES) -> torch.Tensor:
+    """(B, len(pairs)) closest distance between the two sampled surfaces of each pair (metres)."""
+    key = tuple(pairs)
+    cache = model.__dict__.setdefault("_touch_samples", {})
+    if key not in cache:
+        cache[key] = _Samples(model, key)
+    smp = cache[key]
+    V = torch.as_tensor(vertices).float()
+    V = V[None] if V.dim() == 2 else V
+    out = torch.empty(V.shape[0], len(key))
+    with torch.no_grad():
+        for k in range(len(key)):
+            out[:, k] = torch.cdist(V[:, smp.a[k]], V[:, smp.b[k]]).flatten(1).min(1).values
+    return out
+
+
+def detect(model, vertices: torch.Tensor, pairs=CANDIDATES, tol: float = TOUCH_TOL) -> list[list[tuple[str, str]]]:
+    """Per pose, the pairs whose surfaces touch (within `tol`), closest first."""
+    g = gaps(model, vertices, pairs)
+    out = []
+    for row in g:
+        hit = torch.nonzero(row <= tol).flatten()
+        out.append([pairs[k] for k in hit[torch.argsort(row[hit])].tolist()])
+    return out
+
+
+_HEAD = {"head", "face", "forehead", "eyes", "mouth", "chin", "crown", "ear"}
+_LEG = {"hip", "thigh", "knee", "shin"}
+
+
+def region(part: str, surface: str) -> tuple[str, str]:
+    """The (part, body region) a touch falls in: a caption names one touch per region, the closest
+    (a hand on the chin is also near the mouth)."""
+    side, _, base = surface.partition("_") if surface.startswith(SIDES) else ("", "", surface)
+    if base in _HEAD:
+        return part, "head"
+    if base in _LEG:
+        return part, f"{side}_leg"
+    if base in ("chest", "belly"):
+        return part, "front"
+    if base in ("hand", "palm"):
+        return "hands", "hands"
+    return part, surface
