@@ -5,4 +5,4 @@ physics: true        # re-rank the final candidates by a MuJoCo stability check 
 stages:
   - {name: place, iters: 80, lr: 0.04, vertices: 800}
   - {name: pose, iters: 120, lr: 0.02, vertices: 2000, keep: 8, hands: fingertips}
-  - {name: refine, iters: 60, lr: 0.01, vertices: null, hands: true}
+  - {name: refine, iters: 60, lr: 0.01, anneal: 0.3, vertices: null, hands: true}

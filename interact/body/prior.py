@@ -132,27 +132,48 @@ class PosePrior:
     over the `body_pose` numbers of the joints motion capture sees (`dims`: hips, knees, ankles,
     spine, neck, shoulders, elbows), learnt from CMU clips (`tools/learn_pose_prior.py`), in
     SMPLify's max-mixture form: min over components of 0.5 |L_k^-1 (x - mu_k)|^2 - log w_k +
-    log |L_k| (L_k the covariance's Cholesky factor), offset so its smallest possible value is 0."""
+    log |L_k| (L_k the covariance's Cholesky factor), offset so its smallest possible value is 0.
+    `without(joints)` is the same mixture's marginal over the other joints."""
 
     def __init__(self, path: Path = PRIOR_FILE, device="cpu"):
         z = np.load(path)
-        L = np.linalg.cholesky(z["covs"].astype(np.float64))
-        const = -np.log(z["weights"].astype(np.float64)) + np.log(np.diagonal(L, axis1=1, axis2=2)).sum(1)
+        self._set(z["dims"], z["means"], z["covs"], z["weights"], device)
+        self.clips = [str(c) for c in z["clips"]]
+
+    def _set(self, dims, means, covs, weights, device):
+        self._arrays = (np.asarray(dims), np.asarray(means, np.float64), np.asarray(covs, np.float64),
+                        np.asarray(weights, np.float64), device)
+        L = np.linalg.cholesky(self._arrays[2])
+        const = -np.log(self._arrays[3]) + np.log(np.diagonal(L, axis1=1, axis2=2)).sum(1)
         f32 = dict(dtype=torch.float32, device=device)
-        self.dims = torch.as_tensor(z["dims"], dtype=torch.long, device=device)   # (D,) of the 63
-        self.means = torch.as_tensor(z["means"], **f32)                          # (K, D)
+        self.dims = torch.as_tensor(dims, dtype=torch.long, device=device)       # (D,) of the 63
+        self.means = torch.as_tensor(means, **f32)                               # (K, D)
         self.whiten = torch.as_tensor(np.linalg.inv(L).transpose(0, 2, 1), **f32)  # (K, D, D): x @ W = L^-1 x
         self.const = torch.as_tensor(const - const.min(), **f32)                 # (K,)
-        self.clips = [str(c) for c in z["clips"]]
+
+    def without(self, joints) -> "PosePrior":
+        """The mixture's marginal over every joint but `joints` (names of `SMPL_BODY_JOINTS`): what
+        it says of the rest of the body, saying nothing of these (their rows and columns of each
+        covariance dropped). All joints named: a prior of no dimensions, 0 for every pose."""
+        dims, means, covs, weights, device = self._arrays
+        drop = {3 * (SMPL_BODY_JOINTS.index(j) - 1) + a for j in joints for a in range(3)}
+        keep = np.array([i for i, d in enumerate(dims) if int(d) not in drop], dtype=np.int64)
+        out = object.__new__(PosePrior)
+        out.clips = self.clips
+        out._set(dims[keep], means[:, keep], covs[:, keep][:, :, keep], weights, device)
+        return out
 
     def __call__(self, body_pose: torch.Tensor) -> torch.Tensor:
         """(B, 63) -> (B,)"""
+        if self.dims.numel() == 0:
+            return body_pose.new_zeros(body_pose.shape[0])
         d = body_pose[:, None, self.dims] - self.means                           # (B, K, D)
         z = torch.einsum("bkd,kde->bke", d, self.whiten)
         return (0.5 * (z ** 2).sum(-1) + self.const).amin(1)
 
 
-@lru_cache(maxsize=4)
-def pose_prior(device: str = "cpu") -> PosePrior:
-    """The shipped prior on `device`, loaded once."""
-    return PosePrior(PRIOR_FILE, device)
+@lru_cache(maxsize=32)
+def pose_prior(device: str = "cpu", without: tuple = ()) -> PosePrior:
+    """The shipped prior on `device`, loaded once; `without`: joint names it leaves out (its marginal)."""
+    prior = PosePrior(PRIOR_FILE, device) if not without else pose_prior(device)
+    return prior.without(without) if without else prior

@@ -21,6 +21,8 @@ class Stage:
     hands: bool | str = False        # also optimise finger poses: True when a hand contact is asked,
                                      # "fingertips" only when fingertips must touch one by one
     keep: int | None = None          # after this stage, keep only this many best candidates
+    anneal: float = 1.0              # the learning rate's share left at the stage's last iteration
+                                     # (cosine decay): the bodies settle instead of ending mid-bounce
 
 
 @dataclass
@@ -54,7 +56,7 @@ class OptimConfig:
     stages: list[Stage] = field(default_factory=lambda: [
         Stage("place", 40, 0.04, vertices=600),
         Stage("pose", 60, 0.02, vertices=1500, keep=6, hands="fingertips"),
-        Stage("refine", 30, 0.01, vertices=4000, hands=True),
+        Stage("refine", 30, 0.01, vertices=4000, hands=True, anneal=0.3),
     ])
     weights: Weights = field(default_factory=Weights)
 

@@ -1,17 +1,21 @@
 """Objective terms, each (B,) over a batch of candidate bodies, reported separately.
 
 - contact: each target's k closest body-part vertices onto the object part (through the part's
-  SDF, PROX-style), and for "on" contacts the body part's lowest point not below the part's
-  support plane along its normal (sit ON the seat, not against its side);
+  SDF, PROX-style; of a group of options, kneeling on either knee, the cheapest option's), and
+  for "on" contacts the body part's lowest point not below the part's support plane along its
+  normal (sit ON the seat, not against its side);
 - penetration: PROX's sum of |sdf| over vertices inside the scene (all objects and the floor),
   with a small margin, normalised by the vertex count;
 - floating: the body's closest vertex to the scene must touch it;
-- balance: on the feet (standing, walking, leaning, squatting), the centre of mass (segment
-  masses at human density, `body.mass`) lies inside the support polygon of the soles that touch
-  down, with a margin (16 directions of the polygon's support function);
+- balance: on the feet (standing, walking, leaning, squatting) or knees, the centre of mass
+  (segment masses at human density, `body.mass`) lies inside the support polygon of the soles
+  (kneeling: and knees, shins, feet) that touch down, with a margin (16 directions of the
+  polygon's support function);
 - palm: a hand touching a part's face turns its palm to it (hands on keys rest palm down);
 - limits / pose_reg / hand_reg: anatomical joint limits and regularisers;
-- prior: how unlike real people the body pose is (a mixture learnt from CMU motion capture);
+- prior: how unlike real people the body pose is (a mixture learnt from CMU motion capture),
+  over the limbs the prompt's contacts leave free (its marginal without the limbs they place,
+  `Problem.placed_joints`);
 - self_penetration: overlap of the capsules along the limbs and trunk (a hand through a thigh);
 - self-contacts (in `contact`): a body part onto another surface of the body (a hand on the
   forehead, a foot on the other knee) by the soft closest distance of their vertices, or kept
@@ -34,6 +38,7 @@ from interact.body.self_contact import soft_closest
 from interact.optim.problem import HAND_PARTS
 
 STANDING = ("standing", "walking", "leaning", "squatting")
+BALANCED = STANDING + ("kneeling",)   # postures that balance over what they stand or kneel on
 BALANCE_MARGIN = 0.04      # metres: the centre of mass keeps this far inside the feet's support polygon
 SOLE_DOWN = 0.01           # metres: soles within this of the lowest sole point carry the body
 _ANGLES = torch.arange(16) * (2 * np.pi / 16)
@@ -100,15 +105,15 @@ class Objective:
         margin = np.full(n_all, config.penetration_margin, dtype=np.float32)
         margin[np.concatenate(touching) if touching else []] = TOUCH_MARGIN
         self.margin = torch.as_tensor(margin if vertex_ids is None else margin[vertex_ids], device=dev)
-        soles = position[problem.sole_ids]
-        self.soles = torch.as_tensor(soles[soles >= 0], device=dev)
-        self.mass = None      # (V',) mass shares summing to 1: only a body on its feet needs them
-        if problem.posture in STANDING and len(self.soles):
+        base = position[problem.base_ids]
+        self.base = torch.as_tensor(base[base >= 0], device=dev)
+        self.mass = None      # (V',) mass shares summing to 1: only a body on its feet or knees needs them
+        if problem.posture in BALANCED and len(self.base):
             mass = vertex_masses(problem.body, vertex_ids)
             self.mass = torch.as_tensor(mass / mass.sum(), dtype=torch.float32, device=dev)
         self.directions = DIRECTIONS.to(dev)
         self.limits = joint_limits().to(dev)
-        self.prior = pose_prior(str(dev)) if self.w.prior > 0 else None
+        self.prior = pose_prior(str(dev), problem.placed_joints) if self.w.prior > 0 else None
         # the torso stays near vertical for upright postures and for a back leaning against something
         back_lean = any(t.relation.kind == "against" and base_name(t.body_part) in ("back", "upper_back", "lower_back")
                         for t in problem.targets)
@@ -153,19 +158,28 @@ class Objective:
         d_scene = self.p.scene_grid(verts)                                   # (B, n)
         terms = {"penetration": torch.relu(self.margin - d_scene).sum(1) / verts.shape[1] * 100.0}
         contact, on_surface = zero, zero
+        options = {}   # group -> option -> (B,) cost: one option of each group touches, the cheapest
         for t, local, groups in self.targets:
             if len(local) == 0:
                 continue
             pts = verts[:, local]
             d = contact_distance(t, pts)
             if groups is not None:  # every group touches: the mean of each one's closest approach
-                contact = contact + softmin(d[:, groups], tau=0.003).mean(1)
+                cost = softmin(d[:, groups], tau=0.003).mean(1)
             else:
                 k = max(2, int(len(local) * CONTACT_SHARE.get(base_name(t.body_part), 0.1)))
-                contact = contact + d.topk(k, dim=1, largest=False).values.mean(1)
+                cost = d.topk(k, dim=1, largest=False).values.mean(1)
+            if t.alternative is None:
+                contact = contact + cost
+            else:
+                group, option = t.alternative
+                costs = options.setdefault(group, {})
+                costs[option] = costs.get(option, zero) + cost
             if t.normal is not None and t.relation.kind == "on":   # a support: nothing of it sinks below
                 low = softmin(pts @ t.normal, tau=0.005)
                 on_surface = on_surface + torch.relu(t.top - low) ** 2
+        for costs in options.values():
+            contact = contact + torch.stack(list(costs.values())).amin(0)
         if self.touches:
             contact = contact + self.touch_distance(verts)
         terms["contact"] = contact
@@ -192,7 +206,7 @@ class Objective:
         # gravity: the body's potential energy (mean vertex height); what no contact holds up
         # rests on whatever is below it. Strongest lying down, where nothing else keeps limbs down.
         terms["gravity"] = verts[..., 2].mean(1) * (5.0 if self.p.posture == "lying" else 1.0)
-        if self.p.posture in STANDING and len(self.soles):
+        if self.mass is not None:
             terms["balance"] = self.balance(verts)
         else:
             terms["balance"] = zero
@@ -222,12 +236,13 @@ class Objective:
 
     def balance(self, verts: torch.Tensor) -> torch.Tensor:
         """(B,) squared distance by which the centre of mass, over the floor, lies outside the support
-        polygon of the soles that touch down (shrunk by `BALANCE_MARGIN`), summed over 16 directions
-        of the polygon's support function (an outer 16-gon: exact for a polygon's extreme points)."""
+        polygon of the soles (kneeling: also knees, shins and feet) that touch down (shrunk by
+        `BALANCE_MARGIN`), summed over 16 directions of the polygon's support function (an outer
+        16-gon: exact for a polygon's extreme points)."""
         com = (self.mass[None, :, None] * verts[..., :2]).sum(1)                        # (B, 2)
-        soles = verts[:, self.soles]                                                     # (B, S, 3)
-        down = soles[..., 2] <= soles[..., 2].amin(1, keepdim=True) + SOLE_DOWN          # (B, S)
-        reach = soles[..., :2] @ self.directions.T                                       # (B, S, 16)
+        base = verts[:, self.base]                                                       # (B, S, 3)
+        down = base[..., 2] <= base[..., 2].amin(1, keepdim=True) + SOLE_DOWN            # (B, S)
+        reach = base[..., :2] @ self.directions.T                                        # (B, S, 16)
         reach = reach.masked_fill(~down[..., None], -1e3).amax(1)                        # (B, 16)
         return (torch.relu(com @ self.directions.T - reach + BALANCE_MARGIN) ** 2).sum(1)
 

@@ -17,6 +17,14 @@ SUPPORT_POSTURE = {"buttocks": "sitting", "back": "lying", "upper_back": "lying"
 SUPPORT_ORDER = ["buttocks", "back", "upper_back", "belly", "chest", "knee", "shin", "sole", "foot", "heel"]
 PRONE_PARTS = ("belly", "chest", "face")
 HAND_PARTS = ("hand", "fingers", "fingertips", "palm", "thumb")
+# a posecode's "on the ground" quantity -> the body part that rests on the floor
+GROUND_PARTS = {"knee_height": "knee", "foot_height": "sole", "wrist_height": "hand"}
+# a contact's body part -> its limb -> the joints the pose prior leaves to the prompt when a
+# contact places that limb
+LIMB_JOINTS = {"arm": ("collar", "shoulder", "elbow"), "leg": ("hip", "knee", "ankle")}
+LIMB_OF = {**{p: "arm" for p in ("hand", "palm", "fingers", "fingertips", "thumb", "wrist", "forearm", "elbow",
+                                 "upper_arm", "arm", "shoulder")},
+           **{p: "leg" for p in ("sole", "foot", "heel", "toes", "knee", "shin", "thigh", "leg")}}
 # relations made from the side a part's normal points to (sit ON the seat, fingers touch the keys
 # from above: not against the seat's side or the keys' front edge)
 SIDED_KINDS = ("on", "touching")
@@ -37,6 +45,8 @@ class ContactTarget:
     bounds: np.ndarray        # (2,3) part bounds
     groups: list | None = None  # vertex ids of each piece that must touch on its own (each fingertip)
     palm: tuple | None = None   # (palm ids, back-of-hand ids): a hand touching a face turns its palm to it
+    alternative: tuple | None = None  # (group, option): one of a group's options must touch, whichever
+                                      # is nearer (kneeling on either knee)
 
     @property
     def is_support(self) -> bool:
@@ -74,7 +84,29 @@ class Problem:
         self.targets: list[ContactTarget] = []
         parts = body.parts
         self.touches = self._touches(intent, body)
-        self.implied = self._implied_relations(intent, scene)
+        phrases = list(intent.pose_phrases)
+        if intent.posture == "walking" and not phrases:   # "walking on the bridge": the stride is the
+            phrases = ["walking"]                          # posture's only mark, and no contact gives it
+        rules = [(p["id"], p["clause"]) for p in getattr(intent, "posecodes", [])]
+        if any(t.contact.surface in HEAD_SURFACES and not t.contact.apart for t in self.touches):
+            rules.append(("head_upright", "(a hand goes to the head, the head stays up)"))
+        self.text = None
+        self.align = None
+        if phrases or rules:
+            from interact.text.pose.score import TextScore
+
+            actions = {a["action"] for a in getattr(intent, "actions", [])}
+            self.text = TextScore.from_phrases(phrases, extra=rules, allowed=actions)
+            phrases = phrases or [c for _, c in rules]
+            # secondary term: the wordless pose encoder (OOHMG-style), smoothed over noisy copies
+            from interact.text.pose.alignment import AlignmentModel
+            from interact.text.language.encoder import encode
+
+            self.align = AlignmentModel.load()
+            self.align_text = torch.as_tensor(encode([", ".join(phrases)])[0])
+        implied = self._implied_relations(intent, scene, self.text)
+        self.implied = [rel for rel, _ in implied]
+        alternative = {id(rel): alt for rel, alt in implied}
         # a foot resting on the body (a tree pose, an ankle on a knee) is not on the floor
         lifted = {t.contact.body_part.split("_", 1)[0] for t in self.touches if not t.contact.apart
                   and base_name(t.contact.body_part) in ("foot", "sole", "heel", "toes")}
@@ -96,34 +128,21 @@ class Problem:
                     normal=normal if rel.kind in SIDED_KINDS else None, top=top if rel.kind in SIDED_KINDS else None,
                     centroid=np.asarray(mesh.centroid), bounds=np.asarray(mesh.bounds),
                     groups=self._groups(body, bp, parts[bp]),
-                    palm=self._palm(body, bp) if rel.kind in SIDED_KINDS and normal is not None else None))
+                    palm=self._palm(body, bp) if rel.kind in SIDED_KINDS and normal is not None else None,
+                    alternative=alternative.get(id(rel))))
         self.posture = intent.posture or self._posture_from_support()
-        phrases = list(intent.pose_phrases)
-        rules = [(p["id"], p["clause"]) for p in getattr(intent, "posecodes", [])]
-        if any(t.contact.surface in HEAD_SURFACES and not t.contact.apart for t in self.touches):
-            rules.append(("head_upright", "(a hand goes to the head, the head stays up)"))
-        self.text = None
-        self.align = None
-        if phrases or rules:
-            from interact.text.pose.score import TextScore
-
-            actions = {a["action"] for a in getattr(intent, "actions", [])}
-            self.text = TextScore.from_phrases(phrases, extra=rules, allowed=actions)
-            phrases = phrases or [c for _, c in rules]
-            # secondary term: the wordless pose encoder (OOHMG-style), smoothed over noisy copies
-            from interact.text.pose.alignment import AlignmentModel
-            from interact.text.language.encoder import encode
-
-            self.align = AlignmentModel.load()
-            self.align_text = torch.as_tensor(encode([", ".join(phrases)])[0])
         self.self_contact = SelfContact(body, self.device, [(t.ids, t.surface_ids) for t in self.touches
                                                             if not t.contact.apart])
+        self.placed_joints = self._placed_joints()
         self.hand_contact = any(base_name(t.body_part) in HAND_PARTS for t in self.targets)
         self.fingertip_contact = any(t.groups is not None for t in self.targets)
         self.palm_ids = np.concatenate([np.concatenate(t.palm) for t in self.targets if t.palm is not None] or
                                        [np.zeros(0, dtype=np.int64)])
         sole_ids = [parts["left_sole"], parts["right_sole"]]
         self.sole_ids = np.concatenate(sole_ids)
+        # what a body on its feet balances over; kneeling, also the knees, shins and feet
+        kneeling = [parts[f"{s}_{p}"] for p in ("knee", "shin", "foot") for s in ("left", "right")]
+        self.base_ids = np.unique(np.concatenate(sole_ids + (kneeling if self.posture == "kneeling" else [])))
         self.touch_ids = np.concatenate([np.concatenate([t.sample, t.surface_sample]) for t in self.touches] or
                                         [np.zeros(0, dtype=np.int64)])
         # the upright rule gives way when the text asks for the torso off vertical ("bending forward")
@@ -131,6 +150,19 @@ class Problem:
 
         self.torso_free = self.text is not None and any(
             not s.negated and set(s.ids) & TORSO_OFF_VERTICAL for s in self.text.posecodes)
+
+    def _placed_joints(self) -> tuple[str, ...]:
+        """Joints of the limbs the prompt's contacts place: named ones and those of a posture off
+        the feet, not the feet of a body standing or walking on them (the stance of most of the
+        clips) nor those assumed. The pose prior, learnt from everyday motion, says nothing of
+        them: it would fight a contact whose pose is rare in its clips (a kneeling knee on the
+        floor, hands spread along a paddle, fingertips on keys)."""
+        on_feet = self.posture in ("standing", "walking", "leaning", "squatting")
+        limbs = {(t.body_part.split("_", 1)[0], LIMB_OF[base_name(t.body_part)]) for t in self.targets
+                 if t.relation.source != "implied" and base_name(t.body_part) in LIMB_OF
+                 and t.body_part.startswith(("left_", "right_"))
+                 and not (on_feet and base_name(t.body_part) in ("sole", "foot", "heel", "toes"))}
+        return tuple(sorted(f"{side}_{j}" for side, limb in limbs for j in LIMB_JOINTS[limb]))
 
     @staticmethod
     def _touches(intent, body) -> list[TouchTarget]:
@@ -183,18 +215,24 @@ class Problem:
         return palm, back
 
     @staticmethod
-    def _implied_relations(intent, scene) -> list:
-        """Contacts a person expects without saying them: seated on furniture, the feet rest on
-        the floor, unless the prompt places the feet itself, the posture is riding/lying, or
-        the floor in front of the seat is out of reach or covered (a boat's hull, a high stool)."""
+    def _implied_relations(intent, scene, text=None) -> list[tuple]:
+        """Contacts a person expects without saying them, as (Relation, alternative or None):
+        standing, the soles rest on the floor; off the feet with nothing to rest on (kneeling,
+        on all fours), the parts the requested pose puts on the ground do (`ground_contacts`;
+        kneeling on either knee is a group of two options, whichever is nearer); seated on
+        furniture, the feet rest on the floor, unless the prompt places the feet itself, the
+        posture is riding/lying, or the floor in front of the seat is out of reach or covered (a
+        boat's hull, a high stool)."""
         from interact.text.language.intent import Relation
 
         if "floor.surface" not in scene.part_names():
             return []
         supports = [r for r in intent.relations if base_name(sided(r.body_part)[0]) in SUPPORT_POSTURE and r.kind == "on"]
         if not supports and intent.posture in (None, "standing", "walking", "leaning", "squatting"):
-            return [Relation("soles", "floor.surface", "on", clause="(implied: standing on the floor)",
-                             score=0.5, source="implied")]
+            return [(Relation("soles", "floor.surface", "on", clause="(implied: standing on the floor)",
+                              score=0.5, source="implied"), None)]
+        if not supports and intent.posture != "sitting":
+            return _on_the_ground(intent, text)
         if intent.posture != "sitting":
             return []
         feet = {"feet", "soles", "heels", "toes", "left_foot", "right_foot", "left_sole", "right_sole", "legs"}
@@ -213,8 +251,8 @@ class Problem:
             probe = np.array([[*(centre[:2] + 0.35 * facing[:2]), floor + 0.01]])
             if scene.sdf(probe)[0] < 0.009:             # the floor is not the nearest surface there
                 return []
-        return [Relation("soles", "floor.surface", "on", clause="(implied: seated feet rest on the floor)",
-                         score=0.5, source="implied")]
+        return [(Relation("soles", "floor.surface", "on", clause="(implied: seated feet rest on the floor)",
+                          score=0.5, source="implied"), None)]
 
     def _posture_from_support(self) -> str:
         for t in self.targets:
@@ -238,3 +276,42 @@ class Problem:
         """Lying face down: the front of the trunk is what rests on the support."""
         s = self.support
         return s is not None and base_name(s.body_part) in PRONE_PARTS
+
+
+def ground_contacts(posecode: str) -> list[str]:
+    """Sided body parts a posecode puts on the ground: its "on the ground" contact terms, through
+    the posecodes it includes ("kneeling_on_left_knee" -> left_knee, right_sole)."""
+    from interact.text.pose.posecodes import POSECODES
+
+    code = POSECODES[posecode]
+    out = []
+    for term in code.terms:
+        if isinstance(term, str):
+            out += [p for p in ground_contacts(term) if p not in out]
+        elif code.kind == "contact" and term[2] == "<" and term[0] in GROUND_PARTS and term[1]:
+            out.append(f"{term[1]}_{GROUND_PARTS[term[0]]}")
+    return out
+
+
+def _on_the_ground(intent, text) -> list[tuple]:
+    """Floor contacts of a body off its feet with nothing to rest on: the ground contacts of the
+    requested posecodes (an "either side" posecode gives a group of options), else both knees
+    when kneeling."""
+    from interact.text.language.intent import Relation
+
+    out, group = [], 0
+    for sel in (text.posecodes if text is not None else []):
+        if sel.negated:
+            continue
+        options = [ground_contacts(i) for i in sel.ids] if sel.mode == "any" else [
+            [p for i in sel.ids for p in ground_contacts(i)]]
+        options = [o for o in options if o]
+        for k, parts in enumerate(options):
+            alt = (group, k) if len(options) > 1 else None
+            out += [(Relation(p, "floor.surface", "on", clause=f"(implied: {sel.phrase})", score=0.5,
+                              source="posture"), alt) for p in parts
+                    if not any(r.body_part == p and a == alt for r, a in out)]
+        group += len(options) > 1
+    if not out and intent.posture == "kneeling":
+        out = [(Relation("knees", "floor.surface", "on", clause="(implied: kneeling)", score=0.5, source="posture"), None)]
+    return out

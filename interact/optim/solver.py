@@ -71,6 +71,8 @@ def _solve(intent, scene, body, config, device, progress, timings):
         leaves = {k: v.detach().clone().requires_grad_(k in moving) for k, v in params.items()}
         opt = torch.optim.Adam([{"params": [leaves[k]], "lr": stage.lr * LR_SCALE[k]} for k in moving])
         for it in range(stage.iters):
+            for group, k in zip(opt.param_groups, moving):
+                group["lr"] = stage.lr * LR_SCALE[k] * annealed(stage.anneal, it, stage.iters)
             opt.zero_grad(set_to_none=True)
             terms = _evaluate(shaped, objective, leaves, seeds, relaxed)
             loss = objective.total(terms)
@@ -115,6 +117,14 @@ def _solve(intent, scene, body, config, device, progress, timings):
     order = rank_candidates(rows)
     timings["verify"] = time.perf_counter() - t0
     return params, problem, [rows[i] for i in order], order, stage_log, out
+
+
+def annealed(share: float, it: int, iters: int) -> float:
+    """The learning rate's factor at iteration `it` of `iters`: 1 at the start, cosine down to
+    `share` at the last iteration (1 throughout when `share` is 1)."""
+    if share >= 1.0 or iters < 2:
+        return 1.0
+    return share + (1.0 - share) * 0.5 * (1.0 + np.cos(np.pi * it / (iters - 1)))
 
 
 def stage_subset(problem, n: int, per_part: int = 48) -> np.ndarray:

@@ -18,18 +18,22 @@ def verify_candidates(problem, verts: torch.Tensor, joints: torch.Tensor, terms:
     with torch.no_grad():
         d_scene = problem.scene_grid(verts).cpu().numpy()
         self_overlap = problem.self_contact.overlap(joints).amax(1).cpu().numpy()   # (B,) metres
-        rel_dist = {}
+        rel_dist, option_of = {}, {}
         for t in problem.targets:
             key = (t.relation.body_part, t.relation.object_part, t.relation.kind)
             # closest approach of this side (0 inside); of its farthest piece when every piece must touch
             per_side = np.max([np.maximum(t.grid(verts[:, torch.as_tensor(ids)]).cpu().numpy().min(1), 0.0)
                                for ids in (t.groups or [t.vertex_ids])], axis=0)
             rel_dist[key] = np.maximum(rel_dist.get(key, per_side), per_side)  # every side must touch
+            if t.alternative is not None:
+                option_of[key] = t.alternative
+        chosen = _chosen_options(rel_dist, option_of)
         touch_dist = [(t, self_contact_distance(verts, t.ids, t.surface_ids)) for t in problem.touches]
     rows = []
     for b in range(verts.shape[0]):
         relations = [{"body_part": k[0], "object_part": k[1], "kind": k[2], "distance": round(float(v[b]), 4),
-                      "holds": bool(v[b] <= measure.CONTACT_TOLERANCE)} for k, v in rel_dist.items()]
+                      "holds": bool(v[b] <= measure.CONTACT_TOLERANCE)} for k, v in rel_dist.items()
+                     if k not in option_of or chosen[option_of[k][0]][b] == option_of[k][1]]
         posecodes = problem.text.check(joints, index=b) if problem.text is not None else []
         touches = [{"body_part": t.contact.body_part, "surface": t.contact.surface, "apart": t.contact.apart,
                     "distance": round(float(d[b]), 4), "holds": bool(touch_holds(float(d[b]), t.contact.apart))}
@@ -54,6 +58,15 @@ def verify_candidates(problem, verts: torch.Tensor, joints: torch.Tensor, terms:
             "checks_total": len(relations) + len(posecodes) + len(touches) + 1,
         })
     return rows
+
+
+def _chosen_options(rel_dist: dict, option_of: dict) -> dict:
+    """group -> (B,) the option each candidate meets best (the smallest of its farthest relation)."""
+    worst = {}
+    for key, (group, option) in option_of.items():
+        per = worst.setdefault(group, {})
+        per[option] = np.maximum(per.get(option, rel_dist[key]), rel_dist[key])
+    return {g: np.array(list(per))[np.argmin(np.stack(list(per.values())), 0)] for g, per in worst.items()}
 
 
 def self_contact_distance(verts: torch.Tensor, ids: np.ndarray, surface_ids: np.ndarray, chunk: int = 512) -> np.ndarray:
