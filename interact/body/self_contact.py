@@ -1,11 +1,13 @@
-"""Self-penetration: the body as capsules along its limbs and trunk.
+"""Self-penetration: the body as tapered capsules along its limbs and trunk.
 
 Every segment (thigh, shin, upper arm, forearm, hand, trunk pieces, head) is a capsule between
-its two joints, its radius measured on the model's own rest mesh (the typical distance of the
-segment's skin to its axis), so it works for any loaded model file. Segments that meet at a
-joint, or one joint apart (thigh and trunk at the hip), are never compared; for the rest, two
-capsules overlapping is penetration (a hand through a thigh, an arm through the chest). Cost: the
-closest distance of about 50 pairs of segments per body, in closed form.
+its two joints whose radius runs linearly from one end to the other, each end's radius measured on
+the model's own rest mesh (the typical distance to the axis of the segment's skin near that end),
+so it works for any loaded model file: the upper trunk narrows to the neck instead of bulging
+round it up to the chin. Segments that meet at a joint, or one joint apart (thigh and trunk at
+the hip), are never compared; for the rest, two capsules overlapping is penetration (a hand
+through a thigh, an arm through the chest). Cost: the closest distance of about 50 pairs of
+segments per body, in closed form.
 """
 
 from __future__ import annotations
@@ -20,6 +22,7 @@ LIMBS = [("{s}_hip", "{s}_knee"), ("{s}_knee", "{s}_ankle"), ("{s}_shoulder", "{
 TRUNK = [("pelvis", "spine2"), ("spine2", "neck"), ("neck", "head")]
 RADIUS_PERCENTILE = 25   # of the skin-to-axis distances: the trunk is wider than deep; take the depth
 RADIUS_SCALE = 0.85      # a little slack, so that skin resting on skin (hands on thighs) is no overlap
+END_BAND = 0.3           # an end's radius is measured on the skin within this share of the length of it
 MIN_HOPS = 3             # segments whose nearest joints are fewer tree steps apart are not compared
 
 
@@ -63,41 +66,61 @@ class SelfContact:
             verts = rest.v_rest[0].cpu().numpy()
             J = rest.J_rest[0].cpu().numpy()
         dominant = model.dominant_joint
-        radii = np.array([self._radius(verts[dominant == a], J[a], J[b]) for a, b in segs])
-        hops = _hops(np.asarray(model.parents))
+        parents = np.asarray(model.parents)
+        # the joints each segment carries: its two ends and those between them (spine1 in the lower trunk)
+        chains = [self._chain(parents, a, b) for a, b in segs]
+        radii = np.array([self._radii(verts[np.isin(dominant, chain)], J[a], J[b]) for (a, b), chain in zip(segs, chains)])
+        hops = _hops(parents)
         near = np.array([[min(hops[x, y] for x in segs[i] for y in segs[j]) for j in range(len(segs))]
                          for i in range(len(segs))])
         compared = near >= MIN_HOPS
         for a_ids, b_ids in touching:
-            owners = [np.array([bool({sa, sb} & set(dominant[ids].tolist())) for sa, sb in segs]) for ids in (a_ids, b_ids)]
+            owners = [np.array([bool(set(chain) & set(dominant[ids].tolist())) for chain in chains]) for ids in (a_ids, b_ids)]
             compared &= ~(np.outer(owners[0], owners[1]) | np.outer(owners[1], owners[0]))
         i, j = np.nonzero(np.triu(compared, 1))
         ends = np.asarray(segs)
         self.segments = segs
-        self.radii = radii
+        self.radii = radii   # (S, 2): each segment's radius at its first and its second joint
         self.pairs = list(zip(i.tolist(), j.tolist()))
         as_index = lambda a: torch.as_tensor(a, device=device)  # noqa: E731
         self.p0, self.p1, self.q0, self.q1 = (as_index(x) for x in (ends[i, 0], ends[i, 1], ends[j, 0], ends[j, 1]))
-        self.reach = torch.as_tensor(radii[i] + radii[j], dtype=torch.float32, device=device)
+        f32 = dict(dtype=torch.float32, device=device)
+        self.r_p = torch.as_tensor(radii[i], **f32)
+        self.r_q = torch.as_tensor(radii[j], **f32)
 
     @staticmethod
-    def _radius(pts: np.ndarray, a: np.ndarray, b: np.ndarray) -> float:
+    def _chain(parents: np.ndarray, a: int, b: int) -> list[int]:
+        """Joints from `b` up the tree to `a`, both included (just the two when `b` is not below `a`)."""
+        out, j = [b], int(parents[b])
+        while j >= 0 and j != a:
+            out.append(j)
+            j = int(parents[j])
+        return out + [a] if j == a else [a, b]
+
+    @staticmethod
+    def _radii(pts: np.ndarray, a: np.ndarray, b: np.ndarray) -> tuple[float, float]:
+        """The radius at `a` and at `b`: a low percentile of the skin-to-axis distances of the points
+        beside the segment within END_BAND of its length of that end (of all of them where too few)."""
         axis = b - a
         length = float(np.linalg.norm(axis))
         if len(pts) == 0 or length < 1e-6:
-            return 0.02
+            return 0.02, 0.02
         axis = axis / length
         rel = pts - a
-        along = rel @ axis
-        keep = (along > 0.0) & (along < length)
-        rel = rel[keep] if keep.sum() >= 8 else rel
+        along = (rel @ axis) / length
         dist = np.linalg.norm(rel - np.outer(rel @ axis, axis), axis=1)
-        return float(np.percentile(dist, RADIUS_PERCENTILE)) * RADIUS_SCALE
+        beside = (along > 0.0) & (along < 1.0)
+        whole = dist[beside] if beside.sum() >= 8 else dist
+        out = []
+        for band in (beside & (along < END_BAND), beside & (along > 1.0 - END_BAND)):
+            d = dist[band] if band.sum() >= 8 else whole
+            out.append(float(np.percentile(d, RADIUS_PERCENTILE)) * RADIUS_SCALE)
+        return out[0], out[1]
 
-    def distances(self, joints: torch.Tensor) -> torch.Tensor:
-        """(B, P) closest distance between the axes of every compared pair of segments (closest
-        points of two segments: the unconstrained solution, clamped, then each parameter
-        re-solved for the other and clamped)."""
+    def _closest(self, joints: torch.Tensor):
+        """Closest points of the axes of every compared pair of segments: (B, P) distances and the
+        parameters along each (the unconstrained solution, clamped, then each re-solved for the
+        other and clamped)."""
         p0, q0 = joints[:, self.p0], joints[:, self.q0]
         u, v = joints[:, self.p1] - p0, joints[:, self.q1] - q0
         w = p0 - q0
@@ -108,11 +131,18 @@ class SelfContact:
         t = ((b * s + e) / c).clamp(0.0, 1.0)
         s = ((b * t - d) / a).clamp(0.0, 1.0)
         gap = w + s[..., None] * u - t[..., None] * v
-        return dot(gap, gap).add(1e-12).sqrt()
+        return dot(gap, gap).add(1e-12).sqrt(), s, t
+
+    def distances(self, joints: torch.Tensor) -> torch.Tensor:
+        """(B, P) closest distance between the axes of every compared pair of segments."""
+        return self._closest(joints)[0]
 
     def overlap(self, joints: torch.Tensor) -> torch.Tensor:
-        """(B, P) overlap in metres of every compared pair of capsules (0 when apart)."""
-        return torch.relu(self.reach - self.distances(joints))
+        """(B, P) overlap in metres of every compared pair of capsules (0 when apart): their radii
+        at the axes' closest points, summed, less the distance."""
+        dist, s, t = self._closest(joints)
+        reach = torch.lerp(self.r_p[:, 0], self.r_p[:, 1], s) + torch.lerp(self.r_q[:, 0], self.r_q[:, 1], t)
+        return torch.relu(reach - dist)
 
     def __call__(self, joints: torch.Tensor) -> torch.Tensor:
         return self.overlap(joints).square().sum(1)

@@ -22,13 +22,37 @@ def capsules(body):
     return SelfContact(body)
 
 
-def test_radii_are_body_sized(body, capsules):
+def test_radii_are_body_sized_and_taper(body, capsules):
     names = body.joint_names
     r = {names[a]: rad for (a, _), rad in zip(capsules.segments, capsules.radii)}
-    assert 0.04 < r["left_hip"] < 0.09          # thigh
-    assert 0.015 < r["left_elbow"] < 0.04       # forearm
-    assert r["left_hip"] > r["left_knee"] > r["left_elbow"]
-    assert r["pelvis"] > r["left_hip"]          # trunk
+    assert 0.04 < r["left_hip"].mean() < 0.09          # thigh
+    assert 0.015 < r["left_elbow"].mean() < 0.04       # forearm
+    assert r["left_hip"].mean() > r["left_knee"].mean() > r["left_elbow"].mean()
+    assert r["pelvis"].mean() > r["left_hip"].mean()   # trunk
+    assert r["left_hip"][0] > r["left_hip"][1] and r["left_knee"][0] > r["left_knee"][1]   # narrower to the knee, the ankle
+    assert r["spine2"][1] < 0.6 * r["spine2"][0]       # the chest narrows to the neck
+
+
+def test_the_chest_capsule_leaves_the_chin_out_and_catches_a_hand_in_the_chest(body, capsules):
+    """The upper trunk's capsule stops short of the chin (a hand at the chin is no penetration),
+    while a hand pointing into the chest is caught once its tip is halfway in (rest: +Z forward)."""
+    from interact.body.self_contact import surface
+
+    names = list(body.joint_names)
+    at = names.index
+    out = body(body_pose=torch.zeros(1, 63))
+    rest, v = out.joints.detach(), out.vertices.detach()[0]
+    trunk = [(names[a], names[b]) for a, b in capsules.segments].index(("spine2", "neck"))
+    neck, spine3 = rest[0, at("neck")], rest[0, at("spine3")]
+    assert float((v[surface(body, "chin")].mean(0) - neck).norm()) > capsules.radii[trunk][1] + 0.02
+    front = float(v[surface(body, "chest")][:, 2].max())
+    for depth, caught in ((0.0, False), (0.5, True)):
+        j = rest.clone()
+        tip = torch.stack([spine3[0], 0.5 * (spine3[1] + neck[1]), spine3[2] + (1 - depth) * (front - spine3[2])])
+        j[0, at("right_middle1")] = tip
+        j[0, at("right_wrist")] = tip + torch.tensor([0.0, 0.0, 0.09])
+        j[0, at("right_elbow")] = tip + torch.tensor([0.0, 0.0, 0.34])
+        assert (float(capsules.overlap(j).max()) > 0.01) == caught, depth
 
 
 @pytest.mark.parametrize("posture", ["standing", "sitting", "kneeling", "squatting", "lying"])
