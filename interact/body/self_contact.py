@@ -69,13 +69,15 @@ class SelfContact:
         parents = np.asarray(model.parents)
         # the joints each segment carries: its two ends and those between them (spine1 in the lower trunk)
         chains = [self._chain(parents, a, b) for a, b in segs]
-        radii = np.array([self._radii(verts[np.isin(dominant, chain)], J[a], J[b]) for (a, b), chain in zip(segs, chains)])
+        radii = np.array([self._radii(verts[np.isin(dominant, chain)], J[a], J[b])
+                          for (a, b), chain in zip(segs, chains)])
         hops = _hops(parents)
         near = np.array([[min(hops[x, y] for x in segs[i] for y in segs[j]) for j in range(len(segs))]
                          for i in range(len(segs))])
         compared = near >= MIN_HOPS
         for a_ids, b_ids in touching:
-            owners = [np.array([bool(set(chain) & set(dominant[ids].tolist())) for chain in chains]) for ids in (a_ids, b_ids)]
+            owners = [np.array([bool(set(chain) & set(dominant[ids].tolist())) for chain in chains])
+                      for ids in (a_ids, b_ids)]
             compared &= ~(np.outer(owners[0], owners[1]) | np.outer(owners[1], owners[0]))
         i, j = np.nonzero(np.triu(compared, 1))
         ends = np.asarray(segs)

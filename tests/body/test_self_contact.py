@@ -29,7 +29,7 @@ def test_radii_are_body_sized_and_taper(body, capsules):
     assert 0.015 < r["left_elbow"].mean() < 0.04       # forearm
     assert r["left_hip"].mean() > r["left_knee"].mean() > r["left_elbow"].mean()
     assert r["pelvis"].mean() > r["left_hip"].mean()   # trunk
-    assert r["left_hip"][0] > r["left_hip"][1] and r["left_knee"][0] > r["left_knee"][1]   # narrower to the knee, the ankle
+    assert r["left_hip"][0] > r["left_hip"][1] and r["left_knee"][0] > r["left_knee"][1]   # narrower downward
     assert r["spine2"][1] < 0.6 * r["spine2"][0]       # the chest narrows to the neck
 
 

@@ -1,7 +1,9 @@
 """Drive to text for the action library: from a start pose, the pose-text score of an action's
-phrase, its self-contacts (soft closest distance of the two surfaces), capsule self-penetration,
-joint limits and a small L2 prior move the body; then the action is checked by geometry on the
-full mesh (posecodes re-evaluated, every touch within 2 cm), never by the score."""
+phrase, its self-contacts (soft closest distance of the two surfaces), capsule self-penetration
+(as the optimiser builds it: the capsules carrying a body's touching skin not compared), joint
+limits and a small L2 prior move the body, by Adam with a step that settles at the end; then the
+action is checked by geometry on the full mesh (posecodes re-evaluated, every touch within 2 cm),
+never by the score."""
 
 from __future__ import annotations
 
@@ -63,7 +65,8 @@ def drive(model, phrases: list[str], start: torch.Tensor, iters: int = 100, lr: 
         loss = sum(s.loss(out.joints[i:i + 1]).sum() for i, s in enumerate(scores) if s.posecodes)
         for b, a, s in local:
             loss = loss + 60.0 * torch.relu(soft_closest(out.vertices[b, a], out.vertices[b, s]) - 0.004)
-        loss = loss + 1000.0 * sum(c(out.joints[b:b + 1]).sum() for b, c in enumerate(capsules)) + 30.0 * limit_penalty(bp, limits).sum() + 0.01 * bp.pow(2).sum()
+        loss = loss + 1000.0 * sum(c(out.joints[b:b + 1]).sum() for b, c in enumerate(capsules))
+        loss = loss + 30.0 * limit_penalty(bp, limits).sum() + 0.01 * bp.pow(2).sum()
         opt.zero_grad()
         loss.backward()
         opt.step()
