@@ -164,11 +164,13 @@ class Objective:
                 continue
             pts = verts[:, local]
             d = contact_distance(t, pts)
+            fingers = groups is not None and base_name(t.body_part) == "fingertips"
             if groups is not None:  # every group touches: the mean of each one's closest approach
                 cost = softmin(d[:, groups], tau=0.003).mean(1)
-            else:
+            if not fingers:        # a share of the part touches (a flat sole: that, and heel and ball)
                 k = max(2, int(len(local) * CONTACT_SHARE.get(base_name(t.body_part), 0.1)))
-                cost = d.topk(k, dim=1, largest=False).values.mean(1)
+                share = d.topk(k, dim=1, largest=False).values.mean(1)
+                cost = share if groups is None else cost + share
             if t.alternative is None:
                 contact = contact + cost
             else:

@@ -127,7 +127,7 @@ class Problem:
                     grid=scene.part_grid(rel.object_part, device),
                     normal=normal if rel.kind in SIDED_KINDS else None, top=top if rel.kind in SIDED_KINDS else None,
                     centroid=np.asarray(mesh.centroid), bounds=np.asarray(mesh.bounds),
-                    groups=self._groups(body, bp, parts[bp]),
+                    groups=self._groups(body, bp, parts[bp], flat=self._floorlike(mesh, normal)),
                     palm=self._palm(body, bp) if rel.kind in SIDED_KINDS and normal is not None else None,
                     alternative=alternative.get(id(rel))))
         self.posture = intent.posture or self._posture_from_support()
@@ -135,7 +135,7 @@ class Problem:
                                                             if not t.contact.apart])
         self.placed_joints = self._placed_joints()
         self.hand_contact = any(base_name(t.body_part) in HAND_PARTS for t in self.targets)
-        self.fingertip_contact = any(t.groups is not None for t in self.targets)
+        self.fingertip_contact = any(t.groups is not None and base_name(t.body_part) == "fingertips" for t in self.targets)
         self.palm_ids = np.concatenate([np.concatenate(t.palm) for t in self.targets if t.palm is not None] or
                                        [np.zeros(0, dtype=np.int64)])
         sole_ids = [parts["left_sole"], parts["right_sole"]]
@@ -183,11 +183,25 @@ class Problem:
         return out
 
     @staticmethod
-    def _groups(body, body_part: str, ids: np.ndarray) -> list | None:
+    def _floorlike(mesh, normal) -> bool:
+        """An upward face at least a foot long each way (a floor, a step, a seat to stand on), not a pedal."""
+        if normal is None or float(normal[2]) < 0.9:
+            return False
+        lo, hi = np.asarray(mesh.bounds)
+        return bool(np.all(hi[:2] - lo[:2] >= 0.25))
+
+    @staticmethod
+    def _groups(body, body_part: str, ids: np.ndarray, flat: bool = False) -> list | None:
         """Fingertips touch one by one ("fingers on the keys" is every finger, not the one that
         happens to be nearest): the part's vertices grouped by the joint that drives them most.
         The thumb may rest elsewhere (it sits apart, below the others: on a keyboard, a space bar,
-        a mouse's side). None for other parts, and for a model without finger joints."""
+        a mouse's side). A sole on a floor-like face (`flat`) touches with the heel and with the
+        ball of the foot, so a standing foot is flat, not on tiptoe. None for other parts, and for
+        a model without finger joints."""
+        if flat and base_name(body_part) == "sole":   # the rear and the front third (the model faces +Z)
+            fwd = body.v_template.cpu().numpy()[ids, 2]
+            lo, hi = fwd.min(), fwd.max()
+            return [ids[fwd <= lo + (hi - lo) / 3], ids[fwd >= hi - (hi - lo) / 3]]
         if base_name(body_part) != "fingertips":
             return None
         dominant = body.dominant_joint[ids]

@@ -25,6 +25,8 @@ class ModelSettings:
     saturation_angle: float = 0.1    # rad (6 degrees): error at which a joint's torque reaches its limit
     damping_time: float = 0.1        # s: damping = stiffness x this
     armature: float = 0.01           # kg m^2 per hinge: rotor-like inertia that keeps light segments stable
+    servo_time: float = 0.01         # s: each hinge gets armature >= stiffness x this^2, so no servo is faster
+                                     # than ~1/this rad/s (a light foot on a stiff ankle chattered at 2 ms steps)
     max_hull_vertices: int = 64
 
 
@@ -65,7 +67,8 @@ def model_xml(body: PhysicsBody, geoms: list[SceneGeom], s: ModelSettings) -> st
                 jn = f"{seg.name}_{AXES[a]}"
                 axis = np.eye(3)[a]
                 joints.append(f'{pad}  <joint name="{jn}" type="hinge" axis="{_f(axis)}" '
-                              f'range="{_f(seg.limits[a])}" limited="true"/>')
+                              f'range="{_f(seg.limits[a])}" limited="true" '
+                              f'armature="{max(s.armature, kp * s.servo_time ** 2):.6g}"/>')
                 actuators.append(f'<position name="{jn}" joint="{jn}" kp="{kp:.6g}" kv="{kp * s.damping_time:.6g}" '
                                  f'forcerange="{-seg.torque:.6g} {seg.torque:.6g}" forcelimited="true"/>')
         I = seg.inertia

@@ -128,3 +128,24 @@ def test_a_saved_result_reads_back_as_it_was_ranked(bench_result, tmp_path):
         np.testing.assert_array_equal(back.params[k], v)
     assert back.relations and back.rows[0]["relations"] == bench_result.best["relations"]
 
+
+
+def _foot_lows(result):
+    parts, V = result.body.parts, result.vertices
+    return {n: float(V[parts[n], 2].min()) for n in ("left_heel", "right_heel", "left_toes", "right_toes")}
+
+
+def test_feet_on_the_floor_are_flat(bench_result):
+    """A sole on a floor-like face touches with the heel and with the ball of the foot, not on tiptoe."""
+    lows = _foot_lows(bench_result)
+    assert max(lows.values()) < 0.015, lows
+
+
+def test_a_standing_body_stands_flat_footed_and_stays_in_the_simulator():
+    from interact.physics.stability import simulate_result
+
+    r = optimise("standing with the arms at the sides", "empty_room", seed=0, config="default", candidates=4)
+    lows = _foot_lows(r)
+    assert max(lows.values()) < 0.015, lows            # heels down (before: 2.6-3.6 cm up, on the toes)
+    rep = simulate_result(r).report
+    assert rep["stable"], (rep["root_displacement_m"], rep.get("support_margin_m"))
