@@ -156,15 +156,15 @@ def optimise(text: str, scene, body=None, config: OptimConfig | str | None = Non
             scores = problem.text.score(out.joints)
         for r in rows:
             r["text_score"] = float(scores[r["candidate"]])
-    from interact.text.pose.captioner import caption
+    from interact.text.pose.captioner import caption_body
 
-    cap = caption(out.joints[best:best + 1])
+    cap = caption_body(body, out.joints[best], out.vertices[best])
     result = Result(
         prompt=text, intent=intent, scene=scene, body=body,
         params={k: v[best:best + 1] for k, v in smplx_all.items()},
         vertices=out.vertices[best].cpu().numpy(), joints=out.joints[best].cpu().numpy(),
         candidates=smplx_all, rows=rows, top_k=diverse_top_k(order, params, cfg.top_k),
-        stages=stages, timings=timings, config=cfg, caption=cap if isinstance(cap, str) else str(cap),
+        stages=stages, timings=timings, config=cfg, caption=cap,
         warnings=list(getattr(intent, "warnings", [])))
     timings["total"] = time.perf_counter() - t_start
     return result

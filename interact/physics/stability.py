@@ -91,9 +91,9 @@ def rerank(result, settings: Settings | None = None, progress=None) -> dict:
         order = [r["candidate"] for r in result.rows]
         result.top_k = diverse_top_k(order, {k: torch.as_tensor(c[k]) for k in ("transl", "body_pose")},
                                      len(result.top_k))
-        from interact.text import caption
+        from interact.text.pose.captioner import caption_body
 
-        result.caption = str(caption(out.joints[:1]))
+        result.caption = caption_body(result.body, out.joints[0], out.vertices[0])
     return {"before": before, "after": best, "changed": best != before, "stable": chosen["stable"],
             "simulation": chosen["simulation"],
             "tried": [{k: v for k, v in t.items() if k != "simulation"} for t in tried]}

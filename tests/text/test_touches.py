@@ -121,3 +121,10 @@ def test_heldout_touch_paraphrases_parse():
         == {("right_foot", "left_thigh")}
     assert {(c.body_part, c.surface) for c in parse("gripping the left shoulder with the right hand", "empty_room").self_contacts} \
         == {("right_hand", "left_shoulder")}
+
+
+def test_caption_body_reads_the_mesh(body, rest):
+    on_chin = _moved_onto(body, rest, "right_hand", "chin")
+    J = body(body_pose=torch.zeros(1, 63)).joints[0]
+    assert "chin" in captioner.caption_body(body, J, on_chin) or "mouth" in captioner.caption_body(body, J, on_chin)
+    assert "right hand" not in captioner.caption_body(body, J, rest)

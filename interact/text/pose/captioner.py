@@ -2,6 +2,7 @@
 
     describe(joints)            -> [(posecode id, text, truth)] of the posecodes that hold (pose 0)
     caption(joints, seed=0, touches=None) -> one sentence per pose (str for one pose, list for a batch)
+    caption_body(model, joints, vertices)  -> the sentence for one posed body, its self-contacts read off its mesh
 
 Captions vary (templates, synonyms, order, which facts are mentioned) with the seed, and merge a
 left/right pair into one plural phrase ("both knees are bent"). Given the self-contacts of each
@@ -337,3 +338,12 @@ def caption(joints, seed: int | None = 0, max_facts: int = 5, threshold: float =
         held = {pc.IDS[i]: float(t[b, i]) for i in torch.nonzero(t[b] > threshold).flatten().tolist()}
         out.append(_caption_one(held, rng, max_facts, None if touches is None else touches[b], phrasings))
     return out[0] if single else out
+
+
+def caption_body(model, joints, vertices, seed: int | None = 0) -> str:
+    """What one posed body does (`joints` (J,3) or (1,J,3), `vertices` of `model`'s mesh), with the
+    self-contacts its mesh shows and the action they make: the report's "what the body does"."""
+    from interact.text.pose.touches import detect
+
+    joints = torch.as_tensor(joints).reshape(1, -1, 3)[:, :22]
+    return str(caption(joints, seed=seed, touches=detect(model, torch.as_tensor(vertices).reshape(1, -1, 3))))
