@@ -144,3 +144,24 @@ def test_two_hands_on_one_face_sit_side_by_side(piano):
         v[0, hand] += over - rc - torch.tensor([gap, 0.0, 0.0])   # the right palm `gap` to the left one's right
         palm.append(float(obj.terms(v, out.joints, params, pose, None)["palm"][0]))
     assert palm[0] - palm[1] == pytest.approx(10 * (HANDS_APART - 0.05), abs=0.02)
+
+
+def test_each_finger_pulls_as_a_contact_of_its_own(piano):
+    """One fingertip 3 cm above the keys lifted 1 cm more costs 2 cm of contact (1 cm farther, and
+    1 cm farther from having the keys beneath it), as a whole body part would: a mean over the
+    four fingers pulled each one a quarter as hard, and fingertips hovered a centimetre up."""
+    from interact.optim.candidates import initial_candidates
+    from interact.optim.solver import _pose
+
+    obj = Objective(piano, OptimConfig(), None)
+    t = _target(piano, "left_fingertips")
+    params, seeds, relaxed = initial_candidates(piano, 1, 0)
+    with torch.no_grad():
+        out = _pose(piano.body.shaped(), params)
+        verts = out.vertices.clone()
+        keys_top = piano.scene.part_mesh("piano.keys").bounds[1, 2]
+        verts[..., 2] += keys_top + 0.03 - float(verts[0, torch.as_tensor(t.vertex_ids), 2].min())
+        lifted = verts.clone()
+        lifted[0, torch.as_tensor(t.groups[0]), 2] += 0.01
+        before, after = (obj.terms(v, out.joints, params, seeds, relaxed)["contact"] for v in (verts, lifted))
+    assert 0.015 < float(after - before) < 0.025
