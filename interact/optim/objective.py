@@ -165,9 +165,8 @@ class Objective:
             pts = verts[:, local]
             d = contact_distance(t, pts)
             fingers = groups is not None and base_name(t.body_part) == "fingertips"
-            if groups is not None:  # every group touches: each one's closest approach; each fingertip is
-                per = softmin(d[:, groups], tau=0.003)     # a contact of its own (a mean pulled each finger
-                cost = per.sum(1) if fingers else per.mean(1)   # a quarter as hard, and they hovered)
+            if groups is not None:  # every group touches, each a contact of its own (a mean pulled each
+                cost = softmin(d[:, groups], tau=0.003).sum(1)   # fingertip a quarter as hard: they hovered)
             if not fingers:        # a share of the part touches (a flat sole: that, and heel and ball)
                 k = max(2, int(len(local) * CONTACT_SHARE.get(base_name(t.body_part), 0.1)))
                 share = d.topk(k, dim=1, largest=False).values.mean(1)
