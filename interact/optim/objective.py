@@ -33,7 +33,7 @@ import torch
 from interact.body.mass import vertex_masses
 from interact.body.prior import joint_limits, limit_penalty, pose_prior
 from interact.body.rotations import rot6d_to_matrix
-from interact.body.parts_vocab import base_name
+from interact.body.parts_vocab import base_name, family
 from interact.body.self_contact import soft_closest
 from interact.optim.problem import HAND_PARTS
 
@@ -59,6 +59,8 @@ HANDS_APART = 0.15   # metres between the palms of two hands on one face (side b
 PALM_PER_METRE = 10.0  # the palm term's cost per metre of palm too high or hands too close
 TOUCH_GAP = 0.004    # metres: a self-contact is met when its surfaces come this close (skin on skin)
 APART = 0.06         # metres: parts the prompt keeps apart ("not touching the face") stay this far
+# families of the surfaces a hand is brought to, not they to the hand (the head, the trunk, the hips)
+STILL = frozenset({"head", "forehead", "eyes", "mouth", "chin", "crown", "ear", "front", "back", "seat", "hip"})
 
 
 def softmin(x: torch.Tensor, tau: float, dim: int = -1) -> torch.Tensor:
@@ -133,7 +135,10 @@ class Objective:
         TOUCH_GAP, or within APART for parts kept apart."""
         cost = verts.new_zeros(verts.shape[0])
         for t, a, b in self.touches:
-            near = soft_closest(verts[:, a], verts[:, b])
+            surface = verts[:, b]
+            if not t.contact.apart and family(t.contact.body_part) == "hand" and family(t.contact.surface) in STILL:
+                surface = surface.detach()   # the hand goes to the chin; the head does not tip to the hand
+            near = soft_closest(verts[:, a], surface)
             cost = cost + (torch.relu(APART - near) if t.contact.apart else torch.relu(near - TOUCH_GAP))
         return cost
 

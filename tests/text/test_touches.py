@@ -100,7 +100,7 @@ def test_region_keeps_the_closest_touch_per_region():
 
 def test_heldout_touch_paraphrases_parse():
     """Self-contact paraphrases written before any result was seen (tests/text/touch_paraphrases.py):
-    11 of 22 on first sight, 20 of 22 after the parser's rules were made general (the instrument
+    11 of 22 on first sight, 21 of 22 after the parser's rules were made general (the instrument
     after "with" acts, "the back of the neck" is the neck, "away from" keeps apart, kneecap/ankle).
     A part counts with its family's others (a palm is a hand)."""
     from interact.body.parts_vocab import family
@@ -115,7 +115,7 @@ def test_heldout_touch_paraphrases_parse():
         got = {(c.body_part, c.surface, c.apart) for c in parse(prompt, "empty_room").self_contacts}
         if not all(any(same(p, gp) and gs in opts and ga == apart for gp, gs, ga in got) for p, opts, apart in expected):
             missed.append((prompt, sorted(got)))
-    assert len(HELDOUT_TOUCHES) - len(missed) >= 19, missed
+    assert len(HELDOUT_TOUCHES) - len(missed) >= 20, missed
     # nothing extra: a clause that states its own contact gets no action's other touches
     assert {(c.body_part, c.surface) for c in parse("right foot propped against the left thigh", "empty_room").self_contacts} \
         == {("right_foot", "left_thigh")}
