@@ -4,7 +4,8 @@
 
 Every clip's frames (subsampled to `--fps`) are retargeted to the open default body's skeleton
 (`interact.body.mocap.retarget`: limb and trunk directions matched, within the joint limits),
-mirrored left/right, and a Gaussian mixture is fitted by EM, as SMPLify's prior was (8 components,
+the trunk's rotations taken relative to the subject's own rest pose (CMU's rest spine is
+straight, ours curves forward: a straight spine would read as a backward bend), mirrored left/right, and a Gaussian mixture is fitted by EM, as SMPLify's prior was (8 components,
 full covariances), to the rotations of the joints the retargeting observes (`mocap.OBSERVED`:
 hips, knees, ankles, spine, neck, shoulders, elbows; 42 of the 63 body-pose numbers). The file records the clips, frame counts and the
 data's credit. `--check` refits and compares with the shipped file instead of writing it.
@@ -34,9 +35,9 @@ from interact.body.prior import PRIOR_FILE, mirror_body_pose  # noqa: E402
 
 
 
-def frames(data: Path, fps: float, pattern: str) -> tuple[dict, list]:
+def frames(data: Path, fps: float, pattern: str) -> tuple[dict, list, dict]:
     """Target joint positions of the clips matching `pattern`, subsampled to `fps` (CMU clips are
-    120 fps)."""
+    120 fps); the clips as (name, frames, subject); the subjects' skeletons."""
     step = max(1, round(120 / fps))
     skeletons = {p.name.split(".")[0]: read_asf(p) for p in sorted(data.glob("*.asf*"))}
     parts, clips = [], []
@@ -46,8 +47,16 @@ def frames(data: Path, fps: float, pattern: str) -> tuple[dict, list]:
         J = body_joints(joint_positions(sk, read_amc(amc, sk)))
         J = {k: v[::step] for k, v in J.items()}
         parts.append(J)
-        clips.append((amc.name.split(".")[0], len(J["pelvis"])))
-    return {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}, clips
+        clips.append((amc.name.split(".")[0], len(J["pelvis"]), subject))
+    return {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}, clips, skeletons
+
+
+def rest_offsets(skeleton) -> np.ndarray:
+    """(63,) the body pose a subject's own rest pose (every angle 0: a straight spine) retargets
+    to: the body's rest spine curves forward, so a straight one comes out as a backward bend."""
+    motion = {"root": np.zeros((1, 6))} | {n: np.zeros((1, len(b.dofs))) for n, b in skeleton.bones.items()
+                                            if n != "root" and b.dofs}
+    return retarget(BodyModel.default(), body_joints(joint_positions(skeleton, motion)))["body_pose"][0]
 
 
 def fit_gmm(X: np.ndarray, k: int, iters: int, seed: int = 0, reg: float = 1e-3):
@@ -104,11 +113,17 @@ def main(argv=None) -> int:
         return 2
     torch.manual_seed(0)
     t0 = time.perf_counter()
-    J, clips = frames(a.data, a.fps, a.clips)
+    J, clips, skeletons = frames(a.data, a.fps, a.clips)
     print(f"{len(clips)} clips, {len(J['pelvis'])} frames at {a.fps} fps ({time.perf_counter() - t0:.1f} s)")
     t0 = time.perf_counter()
     fit = retarget(BodyModel.default(), J, iters=a.iters)
     pose = fit["body_pose"].astype(np.float64)
+    # the trunk's rotations are taken relative to the subject's rest (limbs: their rest is the body's)
+    names0 = SMPL_BODY_JOINTS[1:]
+    trunk = [3 * names0.index(j) + c for j in ("spine1", "spine2", "spine3", "neck") for c in range(3)]
+    subject = np.concatenate([[s] * n for _, n, s in clips])
+    for s in sorted(set(subject)):
+        pose[np.ix_(subject == s, trunk)] -= rest_offsets(skeletons[s])[trunk]
     print(f"retargeted in {time.perf_counter() - t0:.1f} s")
     names = SMPL_BODY_JOINTS[1:]
     dims = np.array([3 * names.index(j) + c for j in OBSERVED for c in range(3)])
@@ -118,7 +133,7 @@ def main(argv=None) -> int:
     print(f"GMM of {a.components} components on {len(X)} poses in {time.perf_counter() - t0:.1f} s")
     arrays = dict(weights=weights.astype(np.float32), means=means.astype(np.float32), covs=covs.astype(np.float32),
                   dims=dims,
-                  clips=np.array([c for c, _ in clips]), clip_frames=np.array([n for _, n in clips]),
+                  clips=np.array([c for c, _, _ in clips]), clip_frames=np.array([n for _, n, _ in clips]),
                   fps=np.float32(a.fps), credit=np.array(CREDIT))
     if a.check:
         old = np.load(a.out)

@@ -28,7 +28,9 @@ def test_record_says_how(model):
     rec = model.record
     assert rec["command"].startswith("tools/train_alignment.py")
     assert rec["args"]["seed"] == 0 and rec["model"]["parameters"] < 2_000_000
-    assert rec["eval_heldout"]["top5"] > 0.1
+    ev = rec["eval_heldout"]
+    assert ev["sampled_paraphrased"]["top5"] > 0.1 and ev["driven_paraphrased"]["top5"] > 0.1, ev
+    assert rec["data"]["with_self_contact"] > 1000          # trained on captions that say where the hands rest
 
 
 def test_score_is_smoothed_and_differentiable(model):
@@ -63,3 +65,20 @@ def test_heldout_retrieval(model, tool):
         r = tool.retrieval(model.encoder, model.rest, bp, root, T)
     chance5 = 5 / n
     assert r["top5"] > 4 * chance5, r
+
+
+def test_heldout_retrieval_of_self_contacts_and_actions(model, tool):
+    """Unseen poses driven toward actions and self-contacts (another seed), captioned with what
+    their meshes touch and the action they make, named by the held-out paraphrases: well above chance."""
+    from interact.body import BodyModel
+    from interact.text.language.encoder import encode
+
+    body = BodyModel.default()
+    n = 48
+    g = torch.Generator().manual_seed(777)
+    bp, root = tool.targeted_poses(body, n, g, print, iters=30, chunk=n)
+    caps, touch = tool.captions_for(body, bp, root, seed=778, phrasings=tool.heldout_action_phrasings())
+    assert sum(bool(t) for t in touch) >= n // 3, touch
+    T = torch.as_tensor(encode(caps))
+    r = tool.retrieval(model.encoder, model.rest, bp, root, T)
+    assert r["top5"] > 3 * 5 / n, r
