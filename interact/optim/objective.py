@@ -7,6 +7,8 @@
 - penetration: PROX's sum of |sdf| over vertices inside the scene (all objects and the floor),
   with a small margin, normalised by the vertex count;
 - floating: the body's closest vertex to the scene must touch it;
+- on_surface: an "on" support's lowest point does not sink below its plane, and a seated pelvis
+  lies over its seat's footprint, SEAT_MARGIN inside (not off the edge of a plank);
 - balance: on the feet (standing, walking, leaning, squatting) or knees, the centre of mass
   (segment masses at human density, `body.mass`) lies inside the support polygon of the soles
   (kneeling: and knees, shins, feet) that touch down, with a margin (16 directions of the
@@ -41,6 +43,7 @@ STANDING = ("standing", "walking", "leaning", "squatting")
 BALANCED = STANDING + ("kneeling",)   # postures that balance over what they stand or kneel on
 BALANCE_MARGIN = 0.04      # metres: the centre of mass keeps this far inside the feet's support polygon
 SOLE_DOWN = 0.01           # metres: soles within this of the lowest sole point carry the body
+SEAT_MARGIN = 0.03         # metres: a seated pelvis keeps this far inside its seat's footprint
 _ANGLES = torch.arange(16) * (2 * np.pi / 16)
 DIRECTIONS = torch.stack([torch.cos(_ANGLES), torch.sin(_ANGLES)], 1)   # (16, 2) unit directions
 # Share of a body part's vertices that must touch: large for the parts that bear weight (a
@@ -97,6 +100,9 @@ class Objective:
             self.targets.append((t, torch.as_tensor(local[keep], device=dev), self._group_index(t, keep, dev)))
         self.touches = [(t, *(torch.as_tensor(position[ids], device=dev) for ids in self._touch_ids(t, vertex_ids)))
                         for t in problem.touches]
+        self.seats = [self._footprint(problem.scene.part_mesh(t.object_part), dev) for t in problem.targets
+                      if t.relation.kind == "on" and base_name(t.body_part) in ("buttocks", "pelvis")
+                      and t.normal is not None and float(t.normal[2]) > 0.9]
         self.palms = [(t, *(torch.as_tensor(position[ids], device=dev) for ids in t.palm))
                       for t in problem.targets if t.palm is not None and (position[np.concatenate(t.palm)] >= 0).all()]
         # the penetration margin keeps a few millimetres of air, except for the parts meant to
@@ -206,6 +212,9 @@ class Objective:
             if len(pair) == 2:
                 palm = palm + PALM_PER_METRE * torch.relu(HANDS_APART - (pair[0] - pair[1]).norm(dim=-1))
         terms["palm"] = palm
+        for normals, offsets in self.seats:   # a seated pelvis lies over its seat, not off an edge
+            outside = (joints[:, 0, :2] @ normals.T + offsets).amax(1)
+            on_surface = on_surface + torch.relu(outside) ** 2
         terms["on_surface"] = on_surface
         # the true closest vertex: a soft minimum over thousands of vertices lies centimetres below
         # it, which hid a body floating 3-4 cm above the floor
@@ -240,6 +249,19 @@ class Objective:
         else:
             terms["alignment"] = zero
         return terms
+
+    @staticmethod
+    def _footprint(mesh, dev) -> tuple[torch.Tensor, torch.Tensor]:
+        """(E,2) outward edge normals and (E,) offsets of a seat's horizontal convex hull, shrunk by
+        SEAT_MARGIN (at most a quarter of its narrowest width): n.p + d > 0 is outside."""
+        from scipy.spatial import ConvexHull
+
+        xy = np.asarray(mesh.vertices)[:, :2]
+        eq = ConvexHull(xy).equations
+        width = float(min(np.ptp(xy @ eq[k, :2]) for k in range(len(eq))))
+        margin = min(SEAT_MARGIN, 0.25 * width)
+        return (torch.as_tensor(eq[:, :2], dtype=torch.float32, device=dev),
+                torch.as_tensor(eq[:, 2] + margin, dtype=torch.float32, device=dev))
 
     def balance(self, verts: torch.Tensor) -> torch.Tensor:
         """(B,) squared distance by which the centre of mass, over the floor, lies outside the support

@@ -165,3 +165,21 @@ def test_each_finger_pulls_as_a_contact_of_its_own(piano):
         lifted[0, torch.as_tensor(t.groups[0]), 2] += 0.01
         before, after = (obj.terms(v, out.joints, params, seeds, relaxed)["contact"] for v in (verts, lifted))
     assert 0.015 < float(after - before) < 0.025
+
+
+def test_a_seated_pelvis_lies_over_its_seat():
+    """The support term's seat footprint: zero over the middle of the seat, growing as the pelvis
+    nears and passes an edge (SEAT_MARGIN inside it), at most a quarter of a narrow plank's width."""
+    import trimesh
+
+    from interact.optim.objective import SEAT_MARGIN
+
+    seat = trimesh.creation.box(extents=(0.5, 0.2, 0.05))       # a plank across a boat: 20 cm deep
+    normals, offsets = Objective._footprint(seat, "cpu")
+    outside = lambda x, y: float(torch.relu((torch.tensor([[x, y]]) @ normals.T + offsets).amax(1)))  # noqa: E731
+    assert outside(0.0, 0.0) == 0.0
+    margin = min(SEAT_MARGIN, 0.25 * 0.2)
+    assert outside(0.0, 0.1 - margin - 0.005) == 0.0 and outside(0.0, 0.1 - margin + 0.005) > 0
+    assert outside(0.0, 0.1) == pytest.approx(margin, abs=1e-6)          # on the edge: the margin short
+    assert outside(0.0, 0.12) == pytest.approx(0.02 + margin, abs=1e-6)  # 2 cm off the plank
+    assert outside(0.3, 0.0) > outside(0.26, 0.0) > 0
