@@ -162,7 +162,12 @@ class Problem:
                  if t.relation.source != "implied" and base_name(t.body_part) in LIMB_OF
                  and t.body_part.startswith(("left_", "right_"))
                  and not (on_feet and base_name(t.body_part) in ("sole", "foot", "heel", "toes"))}
-        return tuple(sorted(f"{side}_{j}" for side, limb in limbs for j in LIMB_JOINTS[limb]))
+        placed = {f"{side}_{j}" for side, limb in limbs for j in LIMB_JOINTS[limb]}
+        if any(t.relation.source != "implied" and t.relation.kind == "against"
+               and base_name(t.body_part) in ("back", "upper_back", "lower_back")
+               for t in self.targets):   # a back against a backrest or wall sets the spine's curve
+            placed |= {"spine1", "spine2", "spine3"}
+        return tuple(sorted(placed))
 
     @staticmethod
     def _touches(intent, body) -> list[TouchTarget]:

@@ -103,3 +103,15 @@ def test_the_refine_stage_settles():
     f = [annealed(stage.anneal, i, stage.iters) for i in range(stage.iters)]
     assert f[0] == 1.0 and f[-1] == pytest.approx(stage.anneal) and all(np.diff(f) <= 0)
     assert annealed(1.0, 5, 10) == 1.0
+
+
+def test_a_back_against_a_backrest_places_the_spine_and_a_lean_still_sits(body):
+    """Leaning back against a backrest: the body sits (the lean is how, not what), and the prior says
+    nothing of the spine the backrest curves; lying on a seat keeps the spine's prior."""
+    sofa = Scene.load("living_room")
+    intent = parse("relaxing on the sofa, leaning back against the backrest", sofa)
+    assert intent.posture == "sitting"
+    assert {"spine1", "spine2", "spine3"} <= set(Problem(intent, sofa, body).placed_joints)
+    assert parse("leaning against the wall", Scene.load("bedroom")).posture == "leaning"
+    bench = Scene.load("bench")
+    assert not {"spine1", "spine2", "spine3"} & set(Problem(parse("lying on the bench", bench), bench, body).placed_joints)

@@ -377,7 +377,8 @@ def _held_wide(st: _State, relations: list[Relation]) -> None:
 
 
 def _choose_posture(st: _State) -> None:
-    """A stated posture (best score) beats one an affordance implies."""
+    """A stated posture (best score) beats one an affordance implies, except that a stated lean
+    takes the sitting or standing its supports imply."""
     intent = st.intent
     if st.stated:
         # near-ties (within TIE) go to the more specific posture, so that 1e-7 differences in
@@ -386,6 +387,10 @@ def _choose_posture(st: _State) -> None:
         close = {x for sc, x, _ in st.stated if sc >= best - T.TIE}
         spec = T.SPECIFICITY
         intent.posture = min(close, key=lambda x: (spec.index(x) if x in spec else len(spec), x))
+        # leaning is how, not what: "relaxing on the sofa, leaning back against the backrest" sits
+        seated = [x for x in st.implied if x != "leaning" and frozenset((x, "leaning")) in T.COMPATIBLE_POSTURES]
+        if intent.posture == "leaning" and seated:
+            intent.posture = seated[0]
         others = {x for _, x, _ in st.stated} - {intent.posture}
         others = {x for x in others if frozenset((x, intent.posture)) not in T.COMPATIBLE_POSTURES}
         if others:
