@@ -88,8 +88,10 @@ def test_caption_says_the_touch_and_the_action(bodies):
 
 def test_both_sides_merge(bodies):
     J = bodies.joints(torch.zeros(1, 63))
-    cap = captioner.caption(J, seed=1, touches=[[("left_hand", "left_knee"), ("right_hand", "right_knee")]])
-    assert "knees" in cap and "left hand" not in cap and "right hand" not in cap, cap
+    for pair in ([("left_hand", "left_knee"), ("right_hand", "right_knee")],
+                 [("right_hand", "right_knee"), ("left_hand", "left_knee")]):   # either closest first
+        cap = captioner.caption(J, seed=1, touches=[pair])
+        assert "knees" in cap and "left hand" not in cap and "right hand" not in cap, cap
 
 
 def test_region_keeps_the_closest_touch_per_region():

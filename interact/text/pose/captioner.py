@@ -237,11 +237,13 @@ def _touch_facts(touches, rng: random.Random) -> list[str]:
         if (part, surf) in done:
             continue
         done.add((part, surf))
-        if part.startswith("left_") and surf.startswith("left_"):
-            twin = ("right_" + part[5:], "right_" + surf[5:])
+        side = part.split("_", 1)[0]
+        if side in ("left", "right") and surf.startswith(side + "_"):   # each hand on its own knee: "both"
+            other = "right" if side == "left" else "left"
+            twin = (other + part[len(side):], other + surf[len(side):])
             if twin in set(touched):
                 done.add(twin)
-                out.append(rng.choice(both_phrases(part[5:], surf[5:])))
+                out.append(rng.choice(both_phrases(part[len(side) + 1:], surf[len(side) + 1:])))
                 continue
         out.append(rng.choice(phrases(part, surf)))
     return out
