@@ -51,12 +51,12 @@ def frames(data: Path, fps: float, pattern: str) -> tuple[dict, list, dict]:
     return {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}, clips, skeletons
 
 
-def rest_offsets(skeleton) -> np.ndarray:
+def rest_offsets(body, skeleton) -> np.ndarray:
     """(63,) the body pose a subject's own rest pose (every angle 0: a straight spine) retargets
     to: the body's rest spine curves forward, so a straight one comes out as a backward bend."""
     motion = {"root": np.zeros((1, 6))} | {n: np.zeros((1, len(b.dofs))) for n, b in skeleton.bones.items()
                                             if n != "root" and b.dofs}
-    return retarget(BodyModel.default(), body_joints(joint_positions(skeleton, motion)))["body_pose"][0]
+    return retarget(body, body_joints(joint_positions(skeleton, motion)))["body_pose"][0]
 
 
 def fit_gmm(X: np.ndarray, k: int, iters: int, seed: int = 0, reg: float = 1e-3):
@@ -116,16 +116,16 @@ def main(argv=None) -> int:
     J, clips, skeletons = frames(a.data, a.fps, a.clips)
     print(f"{len(clips)} clips, {len(J['pelvis'])} frames at {a.fps} fps ({time.perf_counter() - t0:.1f} s)")
     t0 = time.perf_counter()
-    fit = retarget(BodyModel.default(), J, iters=a.iters)
+    body = BodyModel.default()
+    fit = retarget(body, J, iters=a.iters)
     pose = fit["body_pose"].astype(np.float64)
     # the trunk's rotations are taken relative to the subject's rest (limbs: their rest is the body's)
-    names0 = SMPL_BODY_JOINTS[1:]
-    trunk = [3 * names0.index(j) + c for j in ("spine1", "spine2", "spine3", "neck") for c in range(3)]
+    names = SMPL_BODY_JOINTS[1:]
+    trunk = [3 * names.index(j) + c for j in ("spine1", "spine2", "spine3", "neck") for c in range(3)]
     subject = np.concatenate([[s] * n for _, n, s in clips])
     for s in sorted(set(subject)):
-        pose[np.ix_(subject == s, trunk)] -= rest_offsets(skeletons[s])[trunk]
+        pose[np.ix_(subject == s, trunk)] -= rest_offsets(body, skeletons[s])[trunk]
     print(f"retargeted in {time.perf_counter() - t0:.1f} s")
-    names = SMPL_BODY_JOINTS[1:]
     dims = np.array([3 * names.index(j) + c for j in OBSERVED for c in range(3)])
     X = np.concatenate([pose, mirror_body_pose(pose)])[:, dims]
     t0 = time.perf_counter()

@@ -182,6 +182,14 @@ def _swap_sides(text: str) -> str:
     return text.replace("left", "\0").replace("right", "left").replace("\0", "right")
 
 
+def touch_subset(model, smp):
+    """The body posed on the touch samples' vertices only, and each vertex id's position among them."""
+    ids = torch.unique(torch.cat(smp.a + smp.b)) if smp.pairs else torch.zeros(1, dtype=torch.long)
+    local = torch.full((int(model.v_template.shape[0]),), -1, dtype=torch.long)
+    local[ids] = torch.arange(len(ids))
+    return model.shaped(vertex_ids=ids), local
+
+
 def targeted_poses(model, n: int, g: torch.Generator, log, iters: int = 40, chunk: int = 512):
     """(body_pose (n,63), root (n,3,3)) driven from sampled postures toward a random library action
     or one candidate self-contact: posecode losses, soft closest distance of the touching surfaces,
@@ -209,13 +217,10 @@ def targeted_poses(model, n: int, g: torch.Generator, log, iters: int = 40, chun
         else:
             want[i, 0] = int(torch.randint(len(CANDIDATES), (1,), generator=g))
     smp = _Samples(model, CANDIDATES)
-    ids = torch.unique(torch.cat(smp.a + smp.b))
-    local = torch.full((int(model.v_template.shape[0]),), -1, dtype=torch.long)
-    local[ids] = torch.arange(len(ids))
+    shaped, local = touch_subset(model, smp)
     fixed = lambda x, k: x[torch.arange(k) % len(x)]  # noqa: E731  (even samples are "about" k long)
     A = torch.stack([local[fixed(a, 48)] for a in smp.a])      # (P, 48) subset positions
     Bs = torch.stack([local[fixed(b, 120)] for b in smp.b])    # (P, 120)
-    shaped = model.shaped(vertex_ids=ids)
     capsules, limits = SelfContact(model), joint_limits()
     out_bp = torch.empty(n, 63)
     t0 = time.time()
@@ -247,19 +252,6 @@ def targeted_poses(model, n: int, g: torch.Generator, log, iters: int = 40, chun
         out_bp[sl] = bp.detach()
     log(f"drove {n} poses toward actions and self-contacts in {time.time() - t0:.0f}s")
     return out_bp, root
-
-
-def mesh_touches(model, bp, root, chunk: int = 500):
-    """Per pose, the self-contacts on the full mesh (`text.pose.touches.detect`), closest first."""
-    from interact.body.rotations import matrix_to_axis_angle
-    from interact.text.pose.touches import detect
-
-    out = []
-    with torch.no_grad():
-        for c0 in range(0, bp.shape[0], chunk):
-            o = model(body_pose=bp[c0:c0 + chunk], global_orient=matrix_to_axis_angle(root[c0:c0 + chunk]))
-            out += detect(model, o.vertices)
-    return out
 
 
 def heldout_action_phrasings() -> dict[str, list[str]]:
@@ -395,11 +387,8 @@ def drive_to_text(model: AlignmentModel, body, prompts, mode: str, steps: int = 
     P = torch.as_tensor(encode(prompts))
     scores = [TextScore.from_phrases([p]) for p in prompts]
     pairs = [(b, (a, s)) for b, ts in enumerate(scores) for a, s, _ in ts.touches]
-    smp = _Samples(body, [p for _, p in pairs]) if pairs else None
-    ids = torch.unique(torch.cat(smp.a + smp.b)) if pairs else torch.zeros(1, dtype=torch.long)
-    local = torch.full((int(body.v_template.shape[0]),), -1, dtype=torch.long)
-    local[ids] = torch.arange(len(ids))
-    shaped = body.shaped(vertex_ids=ids)   # only the touching surfaces' samples, every step
+    smp = _Samples(body, [p for _, p in pairs])
+    shaped, local = touch_subset(body, smp)   # only the touching surfaces' samples, every step
     go = torch.tensor(TO_WORLD).expand(len(prompts), 3)
     capsules, limits = SelfContact(body), joint_limits()
     bp = torch.zeros(len(prompts), 63, requires_grad=True)
@@ -439,14 +428,19 @@ def held_out_prompts() -> list[str]:
     return DRIVE_PROMPTS + sorted(HELDOUT)
 
 
-def captions_for(body, bp, root, seed, phrasings=None):
+def captions_for(body, bp, root, seed, phrasings=None, chunk: int = 500):
+    """Captions of posed bodies with the self-contacts on their full meshes (`text.pose.touches.detect`,
+    closest first), and those touches."""
     from interact.body.rotations import matrix_to_axis_angle
+    from interact.text.pose.touches import detect
 
+    touch, joints = [], []
     with torch.no_grad():
-        touch = mesh_touches(body, bp, root)
-        J = torch.cat([body(body_pose=bp[c:c + 500], global_orient=matrix_to_axis_angle(root[c:c + 500])).joints[:, :22]
-                       for c in range(0, bp.shape[0], 500)])
-    return captioner.caption(J, seed=seed, touches=touch, phrasings=phrasings), touch
+        for c0 in range(0, bp.shape[0], chunk):
+            o = body(body_pose=bp[c0:c0 + chunk], global_orient=matrix_to_axis_angle(root[c0:c0 + chunk]))
+            touch += detect(body, o.vertices)
+            joints.append(o.joints[:, :22])
+    return captioner.caption(torch.cat(joints), seed=seed, touches=touch, phrasings=phrasings), touch
 
 
 def main(argv=None):

@@ -38,9 +38,9 @@ from interact.body.rotations import rot6d_to_matrix
 from interact.body.parts_vocab import base_name, family
 from interact.body.self_contact import soft_closest
 from interact.optim.problem import HAND_PARTS
+from interact.text.language.tuning import STANDING_LIKE
 
-STANDING = ("standing", "walking", "leaning", "squatting")
-BALANCED = STANDING + ("kneeling",)   # postures that balance over what they stand or kneel on
+BALANCED = STANDING_LIKE + ("kneeling",)   # postures that balance over what they stand or kneel on
 BALANCE_MARGIN = 0.04      # metres: the centre of mass keeps this far inside the feet's support polygon
 SOLE_DOWN = 0.01           # metres: soles within this of the lowest sole point carry the body
 SEAT_MARGIN = 0.03         # metres: a seated pelvis keeps this far inside its seat's footprint

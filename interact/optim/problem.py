@@ -11,6 +11,7 @@ from interact.body.parts_vocab import base_name, sided
 from interact.body.self_contact import SelfContact, surface
 from interact.body.subset import even_subset
 from interact.errors import InteractError
+from interact.text.language.tuning import STANDING_LIKE
 
 SUPPORT_POSTURE = {"buttocks": "sitting", "back": "lying", "upper_back": "lying", "belly": "lying", "chest": "lying",
                    "sole": "standing", "foot": "standing", "heel": "standing", "knee": "kneeling", "shin": "kneeling"}
@@ -157,7 +158,7 @@ class Problem:
         clips) nor those assumed. The pose prior, learnt from everyday motion, says nothing of
         them: it would fight a contact whose pose is rare in its clips (a kneeling knee on the
         floor, hands spread along a paddle, fingertips on keys)."""
-        on_feet = self.posture in ("standing", "walking", "leaning", "squatting")
+        on_feet = self.posture in STANDING_LIKE
         limbs = {(t.body_part.split("_", 1)[0], LIMB_OF[base_name(t.body_part)]) for t in self.targets
                  if t.relation.source != "implied" and base_name(t.body_part) in LIMB_OF
                  and t.body_part.startswith(("left_", "right_"))
@@ -247,7 +248,7 @@ class Problem:
         if "floor.surface" not in scene.part_names():
             return []
         supports = [r for r in intent.relations if base_name(sided(r.body_part)[0]) in SUPPORT_POSTURE and r.kind == "on"]
-        if not supports and intent.posture in (None, "standing", "walking", "leaning", "squatting"):
+        if not supports and intent.posture in (None, *STANDING_LIKE):
             return [(Relation("soles", "floor.surface", "on", clause="(implied: standing on the floor)",
                               score=0.5, source="implied"), None)]
         if not supports and intent.posture != "sitting":

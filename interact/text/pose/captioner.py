@@ -232,7 +232,7 @@ def _touch_facts(touches, rng: random.Random) -> list[str]:
         if region(*t) not in seen:
             seen.add(region(*t))
             touched.append(t)
-    out, done = [], set()
+    out, done, kept = [], set(), set(touched)
     for part, surf in touched:
         if (part, surf) in done:
             continue
@@ -241,7 +241,7 @@ def _touch_facts(touches, rng: random.Random) -> list[str]:
         if side in ("left", "right") and surf.startswith(side + "_"):   # each hand on its own knee: "both"
             other = "right" if side == "left" else "left"
             twin = (other + part[len(side):], other + surf[len(side):])
-            if twin in set(touched):
+            if twin in kept:
                 done.add(twin)
                 out.append(rng.choice(both_phrases(part[len(side) + 1:], surf[len(side) + 1:])))
                 continue
@@ -260,7 +260,7 @@ def _action_head(name: str, subject: str, rng: random.Random, phrasings: dict[st
     return f"{subject} poses, {phrase}"
 
 
-def _caption_one(held: dict[str, float], rng: random.Random, max_facts: int, touches=(),
+def _caption_one(held: dict[str, float], rng: random.Random, max_facts: int, touches=None,
                  phrasings: dict[str, list[str]] | None = None) -> str:
     actions = performed_actions(held, touches) if touches is not None else []
     touch_facts = _touch_facts(touches or (), rng)

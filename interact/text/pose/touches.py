@@ -15,8 +15,8 @@ from __future__ import annotations
 import numpy as np
 import torch
 
-SIDES = ("left", "right")
-OTHER = {"left": "right", "right": "left"}
+from interact.text.pose.actions import OTHER, SIDES, load
+
 TOUCH_TOL = 0.025        # metres between the two samples (a sample is up to ~1 cm off the nearest vertex)
 PART_SAMPLE, SURFACE_SAMPLE = 60, 160
 
@@ -33,9 +33,7 @@ def _candidates() -> tuple[tuple[str, str], ...]:
         out += [(f"{s}_foot", f("{o}_knee")), (f"{s}_foot", f("{o}_thigh")), (f"{s}_knee", "chest"),
                 (f"{s}_thigh", f("{o}_knee"))]
     out.append(("left_palm", "right_palm"))
-    from interact.text.pose.actions import load   # every touch an action needs, so actions can be named
-
-    for a in load().values():
+    for a in load().values():   # every touch an action needs, so actions can be named
         for s in SIDES:
             out += list(a.resolve(s)[1])
     return tuple(dict.fromkeys(out))
@@ -43,13 +41,9 @@ def _candidates() -> tuple[tuple[str, str], ...]:
 
 CANDIDATES = _candidates()
 
-_NAMES = {"lower_back": "lower back", "head": "head", "palm": "palm"}
-
-
 def _words(name: str) -> str:
     side, _, base = name.partition("_") if name.startswith(SIDES) else ("", "", name)
-    base = _NAMES.get(base, base.replace("_", " "))
-    return f"{side} {base}".strip()
+    return f"{side} {base.replace('_', ' ')}".strip()
 
 
 def phrases(part: str, surface: str) -> list[str]:
@@ -68,7 +62,7 @@ def phrases(part: str, surface: str) -> list[str]:
 
 def both_phrases(part_base: str, surface_base: str) -> list[str]:
     """When both sides touch alike ("both hands are on the knees")."""
-    s = _NAMES.get(surface_base, surface_base.replace("_", " "))
+    s = surface_base.replace("_", " ")
     plural = {"knee": "knees", "thigh": "thighs", "hip": "hips", "shin": "shins", "foot": "feet", "ear": "ears",
               "shoulder": "shoulders", "elbow": "elbows"}.get(surface_base, s)
     if part_base == "hand":
