@@ -6,8 +6,10 @@ definitions (so numbers compare across papers), the tolerances they use, and rel
 - contact (PSI/GenZI/COINS convention): 1 if any body vertex has SDF <= 0, else 0 (a sample score;
   average over samples);
 - penetration depth: max and mean of -SDF over penetrating vertices (0 when none penetrate);
+- relation distance: the closest approach of a body part to an object part, its farthest side's
+  for a plural group ("hands": every side must touch);
 - requested-contact accuracy: fraction of requested (body part, object part) relations whose body
-  part comes within `CONTACT_TOLERANCE` of the object part;
+  part comes within `tolerances.CONTACT` of the object part;
 - diversity (PSI protocol): k-means on pose parameters; entropy of cluster sizes and mean
   distance of samples to their cluster centre.
 """
@@ -16,9 +18,8 @@ from __future__ import annotations
 
 import numpy as np
 
-CONTACT_TOLERANCE = 0.02   # metres: a requested contact holds within this distance
-NON_COLLISION_MIN = 0.98   # a verified body keeps at least this fraction of vertices outside the scene
-PENETRATION_MAX = 0.02     # metres: the deepest penetration a suite check accepts by default
+from interact.tolerances import CONTACT as CONTACT_TOLERANCE
+from interact.tolerances import NON_COLLISION_MIN, PENETRATION_MAX  # noqa: F401  (the table's names, here too)
 
 
 def non_collision(sdf: np.ndarray) -> float:
@@ -33,7 +34,7 @@ def contact(sdf: np.ndarray) -> float:
 
 
 def penetration(sdf: np.ndarray) -> dict:
-    """Max and mean depth (metres, positive) of the penetrating vertices."""
+    """Max and mean depth (metres, positive) of the penetrating vertices of one body (`sdf` (V,))."""
     sdf = np.asarray(sdf)
     inside = -sdf[sdf < 0]
     if inside.size == 0:
@@ -41,22 +42,32 @@ def penetration(sdf: np.ndarray) -> dict:
     return {"max": float(inside.max()), "mean": float(inside.mean()), "count": int(inside.size)}
 
 
-def relation_distance(part_sdf_at_body_part: np.ndarray) -> float:
-    """Closest approach of a body part to an object part: min |SDF| of the part over the body-part
-    vertices (0 when touching or inside)."""
-    d = np.asarray(part_sdf_at_body_part)
-    return float(max(d.min(), 0.0)) if d.size else float("inf")
+def deepest_penetration(sdf: np.ndarray) -> np.ndarray:
+    """(...,) the deepest penetration (metres, 0 when none) of each body in `sdf` (..., V)."""
+    return np.maximum(-np.asarray(sdf).min(-1), 0.0)
+
+
+def relation_distance(*sides: np.ndarray):
+    """Closest approach of a body part to an object part: the object part's SDF at the body part's
+    vertices, its minimum, 0 when touching or inside (inf for no vertices). Given the SDF at each
+    side's (or piece's) vertices, the farthest side's: a plural group ("hands", "soles") touches
+    only with every side. Each `sides[k]` is (n,) for one body (a float back) or (B, n) for B."""
+    out = None
+    for d in sides:
+        d = np.asarray(d)
+        near = np.maximum(d.min(-1), 0.0) if d.shape[-1] else np.full(d.shape[:-1], np.inf)
+        out = near if out is None else np.maximum(out, near)
+    return float(out) if out.ndim == 0 else out
 
 
 def relation_distance_sided(scene, body_parts: dict, vertices: np.ndarray, body_part: str,
                             object_part: str) -> float:
     """Closest approach of `body_part` to `object_part` on one posed body (`vertices` (V,3), world
-    frame; `body_parts`: name -> vertex ids). A plural group ("hands", "soles") must touch with
-    every side, so its distance is its farthest side's."""
+    frame; `body_parts`: name -> vertex ids), its farthest side's for a plural group."""
     from interact.body.parts_vocab import sided
 
     sides = [p for p in sided(body_part) if p in body_parts] or [body_part]
-    return max(relation_distance(scene.part_sdf(object_part, vertices[np.asarray(body_parts[p])])) for p in sides)
+    return relation_distance(*(scene.part_sdf(object_part, vertices[np.asarray(body_parts[p])]) for p in sides))
 
 
 def requested_contact_accuracy(distances: list[float], tol: float = CONTACT_TOLERANCE) -> float:

@@ -11,7 +11,7 @@ import interact
 
 ROOT = Path(interact.__file__).resolve().parent
 # lowest first; a part may import the parts before it, never one after it
-LAYERS = ["errors", "io", "body", "scene", "text", "measure", "result", "optim", "physics", "motion", "eval",
+LAYERS = ["errors", "tolerances", "io", "body", "scene", "text", "measure", "result", "optim", "physics", "motion", "eval",
           "viz", "cli"]
 TOP = {"__init__", "__main__"}   # the package's own entry points
 

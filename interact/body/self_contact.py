@@ -210,6 +210,31 @@ def surface(model, name: str) -> np.ndarray:
     return ids
 
 
+def surface_gap(vertices, a_ids, b_ids, chunk: int = 512) -> torch.Tensor:
+    """The distance between two surfaces of posed bodies: (B,) the closest approach of the vertices
+    `a_ids` to the vertices `b_ids` of each body in `vertices` (B, V, 3), every vertex of one against
+    every vertex of the other (`b_ids` in chunks); () for one body (V, 3). The self-contact measure
+    that verification, suite checks and captions read (a hand on the forehead: 0.01 m)."""
+    V = torch.as_tensor(vertices)
+    one = V.dim() == 2
+    V = V[None] if one else V
+    a = V[:, torch.as_tensor(a_ids)]
+    best = None
+    for k in range(0, len(b_ids), chunk):
+        d = torch.cdist(a, V[:, torch.as_tensor(b_ids[k:k + chunk])]).flatten(1).amin(1)
+        best = d if best is None else torch.minimum(best, d)
+    return best[0] if one else best
+
+
+def touching(vertices, a_ids, b_ids, within: float) -> tuple[np.ndarray, np.ndarray]:
+    """The vertices of two surfaces of one posed body (`vertices` (V, 3)) that lie within `within` of
+    the other surface: (ids of `a_ids`, ids of `b_ids`)."""
+    V = torch.as_tensor(vertices)
+    a_ids, b_ids = np.asarray(a_ids), np.asarray(b_ids)
+    d = torch.cdist(V[torch.as_tensor(a_ids)], V[torch.as_tensor(b_ids)])
+    return a_ids[(d.amin(1) <= within).numpy()], b_ids[(d.amin(0) <= within).numpy()]
+
+
 def pairwise_distances(a: torch.Tensor, b: torch.Tensor) -> torch.Tensor:
     """(..., n, m) distances between point sets (..., n, 3) and (..., m, 3), written out: for the
     small sets of a self-contact this is far faster than `torch.cdist` forward and backward."""

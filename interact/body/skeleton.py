@@ -8,6 +8,7 @@ SMPL_BODY_JOINTS = (
     "right_collar", "head", "left_shoulder", "right_shoulder", "left_elbow", "right_elbow",
     "left_wrist", "right_wrist",
 )  # the 22 joints every SMPL-family model starts with
+SMPL_JOINT = {name: i for i, name in enumerate(SMPL_BODY_JOINTS)}  # name -> index, the same in every model
 NUM_BODY_JOINTS = 21  # joints in `body_pose` (all but the pelvis)
 
 _FINGERS = ("index", "middle", "pinky", "ring", "thumb")  # SMPL-H / MANO order

@@ -20,6 +20,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from interact import measure
+from interact import tolerances
+from interact.body.facing import torso_axes
+from interact.body.self_contact import surface, surface_gap
 from interact.errors import InteractError
 
 # angle triplets (a, joint, c): the angle at `joint` between the segments to a and to c
@@ -32,7 +35,6 @@ ANGLE_POINTS = {
 }
 
 _COMMON = {"check", "note"}
-FACING_TOLERANCE = 60.0   # torso `facing`: the chest within this many degrees of straight up / down
 
 
 @dataclass
@@ -205,7 +207,7 @@ def _combine(vals: dict, any_: bool, ok) -> tuple[bool, str]:
 # the checks
 
 def check_relation(c, x: _Ctx) -> dict:
-    tol = c.get("within", measure.CONTACT_TOLERANCE)
+    tol = c.get("within", tolerances.CONTACT)
     d = {p: x.part_distance(p, c["object_part"]) for p in _listed(c["body_part"])}
     any_ = c.get("any", False)
     passed, text = _combine(d, any_, lambda v: v <= tol)
@@ -215,7 +217,7 @@ def check_relation(c, x: _Ctx) -> dict:
 
 
 def check_near(c, x: _Ctx) -> dict:
-    tol = c.get("within", 0.03)
+    tol = c.get("within", tolerances.NEAR)
     names = _listed(c["joints"])
     sdf = np.asarray(x.r.scene.part_sdf(c["part"], np.stack([x.joint(j) for j in names])), np.float64)
     d = {j: max(float(v), 0.0) for j, v in zip(names, sdf)}
@@ -318,19 +320,9 @@ def check_distance(c, x: _Ctx) -> dict:
     return _result("distance", _in_range(d, lo, hi), d, f"{a}-{b} {d:.3f} m (want {_range_text(lo, hi, ' m')})")
 
 
-def body_axes(x: _Ctx) -> tuple[np.ndarray, np.ndarray]:
-    """(up, forward) unit vectors of the torso: pelvis -> neck, and the way the chest faces."""
-    up = x.joint("neck") - x.joint("pelvis")
-    up /= max(np.linalg.norm(up), 1e-12)
-    left = x.joint("left_hip") - x.joint("right_hip") + x.joint("left_shoulder") - x.joint("right_shoulder")
-    fwd = np.cross(left, up)                 # SMPL: left = +X, up = +Y, forward = +Z = X x Y
-    fwd /= max(np.linalg.norm(fwd), 1e-12)
-    return up, fwd
-
-
 def check_torso(c, x: _Ctx) -> dict:
-    tol = c.get("tolerance", 30.0)
-    up, fwd = body_axes(x)
+    tol = c.get("tolerance", tolerances.TORSO_DEG)
+    up, fwd = torso_axes(x.J, x.index)
     tilt = float(np.degrees(np.arccos(np.clip(up[2], -1, 1))))   # 0 upright, 90 horizontal
     if c["orientation"] == "vertical":
         passed, value, text = tilt <= tol, tilt, f"torso {tilt:.0f} deg from vertical (want <= {tol})"
@@ -340,29 +332,28 @@ def check_torso(c, x: _Ctx) -> dict:
     if "facing" in c:
         want = 1.0 if c["facing"] == "up" else -1.0
         face = float(np.degrees(np.arccos(np.clip(want * fwd[2], -1, 1))))
-        passed = passed and face <= FACING_TOLERANCE
+        passed = passed and face <= tolerances.FACING_DEG
         text += f"; chest {face:.0f} deg from facing {c['facing']}"
     return _result("torso", passed, value, text)
 
 
 def check_non_collision(c, x: _Ctx) -> dict:
-    lo = c.get("min", measure.NON_COLLISION_MIN)
+    lo = c.get("min", tolerances.NON_COLLISION_MIN)
     nc = measure.non_collision(x.scene_sdf)
-    worst = float(-x.scene_sdf.min())
     return _result("non_collision", nc >= lo, nc, f"{nc:.4f} of vertices outside the scene (want >= {lo}); "
-                   f"deepest {max(worst, 0):.3f} m")
+                   f"deepest {measure.deepest_penetration(x.scene_sdf):.3f} m")
 
 
 def check_penetration(c, x: _Ctx) -> dict:
-    hi = c.get("max", measure.PENETRATION_MAX)
-    depth = max(float(-x.scene_sdf.min()), 0.0)
+    hi = c.get("max", tolerances.PENETRATION_MAX)
+    depth = float(measure.deepest_penetration(x.scene_sdf))
     return _result("penetration", depth <= hi, depth, f"deepest vertex {depth:.3f} m inside the scene (want <= {hi})")
 
 
 def check_not_floating(c, x: _Ctx) -> dict:
     """Some vertex rests on a surface that lies below it (the SDF grows upwards there): a hand on a
     wall does not hold a body up."""
-    tol = c.get("tolerance", 0.03)
+    tol = c.get("tolerance", tolerances.NEAR)
     sdf = x.scene_sdf
     near = np.flatnonzero(sdf <= tol)
     if near.size:
@@ -384,7 +375,7 @@ def check_not_floating(c, x: _Ctx) -> dict:
 
 
 def check_feet_on(c, x: _Ctx) -> dict:
-    tol = c.get("within", 0.03)
+    tol = c.get("within", tolerances.NEAR)
     d = {p: x.part_distance(p, c["part"]) for p in ("left_sole", "right_sole")}
     any_ = c.get("any", False)
     passed, text = _combine(d, any_, lambda v: v <= tol)
@@ -396,16 +387,12 @@ def check_feet_on(c, x: _Ctx) -> dict:
 def check_self_contact(c, x: _Ctx) -> dict:
     """A body part resting on another surface of the body (`interact.body.self_contact.surface`
     names: forehead, left_knee, ...): the closest distance of their vertices on the mesh; with
-    `apart: true`, the parts must stay farther than `within` (default 0.05 m)."""
-    from scipy.spatial import cKDTree
-
-    from interact.body.self_contact import surface
-
+    `apart: true`, the parts must stay farther than `within` (default `tolerances.APART`)."""
     apart = c.get("apart", False)
-    tol = c.get("within", 0.05 if apart else measure.CONTACT_TOLERANCE)
+    tol = c.get("within", tolerances.APART if apart else tolerances.CONTACT)
     try:
-        tree = cKDTree(x.V[surface(x.r.body, c["surface"])])
-        d = {p: float(tree.query(x.V[surface(x.r.body, p)])[0].min()) for p in _listed(c["body_part"])}
+        b = surface(x.r.body, c["surface"])
+        d = {p: float(surface_gap(x.V, surface(x.r.body, p), b)) for p in _listed(c["body_part"])}
     except KeyError as exc:
         raise InteractError(f"self_contact check: the body has no surface {exc.args[0]!r} "
                             f"(a body part, forehead, eyes, mouth, chin, crown, left_ear, left_hip, ...)") from None
@@ -433,4 +420,4 @@ def run_checks(checks: list[dict], result) -> list[dict]:
     return [CHECKS[c["check"]](c, x) for c in checks]
 
 
-__all__ = ["CHECKS", "SPECS", "run_checks", "validate_checks", "body_axes"]
+__all__ = ["CHECKS", "SPECS", "run_checks", "validate_checks"]

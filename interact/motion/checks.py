@@ -7,7 +7,8 @@ Each check looks at the frames (joints, vertices, the scene), never at an object
     {check: path, shape: circle, clockwise: true, radius: [1, 3]}   the pelvis track of the walk
     {check: hand_peaks, hands: [left_wrist, right_wrist], count: 4}  times the hands rise above the head
     {check: lying, at: start}                                trunk horizontal on the first / last frame
-    {check: relation, body_part: buttocks, object_part: bench.seat, within: 0.03, at: end}
+    {check: relation, body_part: buttocks, object_part: bench.seat, within: 0.03, at: end}   (default within:
+                                                             `tolerances.CONTACT`, as in a pose suite)
     {check: rises, min: 0.5}                                 the pelvis ends this much higher than it starts
 
 Each returns {check, passed, value, detail}.
@@ -15,6 +16,7 @@ Each returns {check, passed, value, detail}.
 
 from __future__ import annotations
 
+from interact import tolerances
 from interact.errors import InteractError
 from interact.motion import metrics
 
@@ -103,7 +105,7 @@ def _relation(c, m):
     frame = len(m.joints) - 1 if c.get("at", "end") == "end" else 0
     verts = m.vertices([frame])[0]
     d = relation_distance_sided(m.scene, m.body.parts, verts, c["body_part"], c["object_part"])
-    within = float(c.get("within", 0.03))
+    within = float(c.get("within", tolerances.CONTACT))
     return _out(c, d <= within, round(float(d), 4), f"{c['body_part']} to {c['object_part']} {100 * d:.1f} cm on "
                                                     f"frame {frame} (within {100 * within:.0f})")
 

@@ -13,9 +13,9 @@ import numpy as np
 import torch
 from scipy.spatial.transform import Rotation
 
-from interact.body.skeleton import SMPL_BODY_JOINTS
-
-J = {n: i for i, n in enumerate(SMPL_BODY_JOINTS)}
+from interact import tolerances
+from interact.body.facing import across, forward
+from interact.body.skeleton import SMPL_JOINT as J
 POSE_KEYS = ("global_orient", "body_pose", "left_hand_pose", "right_hand_pose", "transl")
 
 
@@ -94,8 +94,7 @@ def heading(joints: np.ndarray) -> float:
     from its head to its feet (the way it faces once it sits up)."""
     up = joints[J["neck"]] - joints[J["pelvis"]]
     if up[2] > 0.7 * np.linalg.norm(up):
-        left = joints[J["left_hip"]] - joints[J["right_hip"]]
-        f = np.array([left[1], -left[0]])     # left x up = forward
+        f = forward(across(joints, J, shoulders=False))[:2]
     else:
         f = -(up[:2])
     return float(math.atan2(f[1], f[0]))
@@ -200,7 +199,7 @@ class Optimised:
                 if best is None or (cand.checks["passed"] - cand.checks["total"], -cand.checks["penetration_max"]) > \
                         (best.checks["passed"] - best.checks["total"], -best.checks["penetration_max"]):
                     best = cand
-                if best.checks["passed"] == best.checks["total"] and best.checks["penetration_max"] < 0.02:
+                if best.checks["passed"] == best.checks["total"] and best.checks["penetration_max"] < tolerances.PENETRATION_MAX:
                     break
             best.seconds = time.perf_counter() - t0
             self.cache[prompt] = best

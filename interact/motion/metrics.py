@@ -1,9 +1,10 @@
 """Motion metrics, as the text-to-motion literature defines them.
 
-- foot skating: the horizontal speed of a foot (its sole's centre) while it is within 5 cm of
-  its support (both frames), in cm/s, averaged over those frames; and the same over the frames
+- foot skating: the horizontal speed of a foot (its sole's centre) while it is within
+  `tolerances.NEAR_SUPPORT` (5 cm) of its support (both frames), in cm/s, averaged over those frames; and the same over the frames
   the motion plans the foot as planted;
-- penetration per frame: the deepest and mean depth of body vertices inside the scene (m);
+- penetration per frame: the deepest and mean depth of body vertices inside the scene (m), as
+  `interact.measure.penetration` measures one body;
 - jerk: the mean magnitude of the third derivative of the joints' positions (m/s^3);
 - the root's path shape: a circle fitted to the pelvis track (radius, residual, turning sense,
   angle swept), a line's straightness, the distance to an object at the end;
@@ -16,9 +17,9 @@ import math
 
 import numpy as np
 
+from interact import measure
 from interact.motion.keystates import J
-
-NEAR_SUPPORT = 0.05
+from interact.tolerances import NEAR_SUPPORT
 
 
 def foot_skating(vertices: np.ndarray, body, fm, fps: int, planted: np.ndarray | None = None) -> dict:
@@ -48,10 +49,8 @@ def foot_skating(vertices: np.ndarray, body, fm, fps: int, planted: np.ndarray |
 
 def penetration(sdf: np.ndarray) -> dict:
     """sdf (T, V) of the body's vertices against the scene."""
-    depth = np.maximum(-sdf, 0.0)
-    per_max = depth.max(1)
-    inside = depth > 0
-    per_mean = np.where(inside.any(1), depth.sum(1) / np.maximum(inside.sum(1), 1), 0.0)
+    per_max = measure.deepest_penetration(sdf)
+    per_mean = np.array([measure.penetration(frame)["mean"] for frame in sdf])
     return {"penetration_max_m": round(float(per_max.max()), 4), "penetration_frame_max_mean_m": round(float(per_max.mean()), 4),
             "penetration_mean_m": round(float(per_mean.mean()), 5), "worst_frame": int(per_max.argmax()),
             "per_frame_max_m": np.round(per_max, 4).tolist()}

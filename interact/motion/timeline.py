@@ -11,12 +11,12 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.spatial.transform import Rotation, Slerp
 
+from interact import tolerances
 from interact.motion import gait, path
 from interact.motion.keystates import (POSE_KEYS, J, Kinematics, Optimised, State, anchor, check_pose, feet_xy,
                                        heading, moved, table_pose)
 
 FEET = (("left", "left_ankle", "left_foot"), ("right", "right_ankle", "right_foot"))
-ON_GROUND = 0.03      # a foot this close to its support bears weight in a key state
 ROOM = 0.5            # metres of free floor around where a motion starts standing (arms and lunges need it)
 
 
@@ -88,13 +88,13 @@ class Timeline:
         return planted, xy
 
     def grounded(self, params: dict) -> np.ndarray:
-        """(2,) which feet rest on a support (within ON_GROUND of the floor map's height)."""
+        """(2,) which feet rest on a support (within `tolerances.NEAR` of the floor map's height)."""
         j, v = self.k.forward(params, vertices=True)
         out = np.zeros(2, bool)
         for i, (side, ankle, _) in enumerate(FEET):
             sole = v[self.k.body.parts[f"{side}_sole"]]
             support = self.fm.height_at(sole[:, :2]).max()
-            out[i] = abs(sole[:, 2].min() - support) < ON_GROUND
+            out[i] = abs(sole[:, 2].min() - support) < tolerances.NEAR
         return out
 
     def transition(self, a: dict, b: dict, seconds: float, planted: np.ndarray, lift: float = 0.0,
@@ -336,7 +336,7 @@ class Planner:
 
     def _level(self, xy, feet: np.ndarray) -> bool:
         """The feet `feet` (2, 2) stand at the height of the floor at `xy` (a walk can end on them)."""
-        return bool(np.abs(self.fm.height_at(feet) - self.fm.height_at(np.asarray(xy))[0]).max() < 0.05)
+        return bool(np.abs(self.fm.height_at(feet) - self.fm.height_at(np.asarray(xy))[0]).max() < tolerances.SAME_PLACE)
 
     def _upright(self, params: dict) -> bool:
         j = self.k.joints(params)
@@ -401,13 +401,13 @@ class Planner:
         self.state = target
 
     def _stays(self, params: dict) -> np.ndarray:
-        """(2,) feet that bear weight now and in `params` at the same place (within 5 cm): they
+        """(2,) feet that bear weight now and in `params` at the same place (`tolerances.SAME_PLACE`): they
         stay planted on the way there (a foot that must move further steps)."""
         planted, xy = self.tl.last_feet()
         planted = planted & self.tl.grounded(params)
         j = self.k.joints(params)
         for f, (_, ankle, _) in enumerate(FEET):
-            if np.linalg.norm(xy[f] - j[J[ankle], :2]) > 0.05:
+            if np.linalg.norm(xy[f] - j[J[ankle], :2]) > tolerances.SAME_PLACE:
                 planted[f] = False
         return planted
 

@@ -7,9 +7,9 @@ import numpy as np
 import torch
 
 from interact import measure
+from interact import tolerances as tol
+from interact.body.self_contact import surface_gap
 from interact.result import rank
-
-SELF_APART = 0.05   # metres: "not touching the face" holds beyond this
 
 
 def verify_candidates(problem, verts: torch.Tensor, joints: torch.Tensor, terms: dict, total: torch.Tensor) -> list[dict]:
@@ -22,17 +22,17 @@ def verify_candidates(problem, verts: torch.Tensor, joints: torch.Tensor, terms:
         for t in problem.targets:
             key = (t.relation.body_part, t.relation.object_part, t.relation.kind)
             # closest approach of this side (0 inside); of its farthest piece when every piece must touch
-            per_side = np.max([np.maximum(t.grid(verts[:, torch.as_tensor(ids)]).cpu().numpy().min(1), 0.0)
-                               for ids in (t.groups or [t.vertex_ids])], axis=0)
+            per_side = measure.relation_distance(*(t.grid(verts[:, torch.as_tensor(ids)]).cpu().numpy()
+                                                   for ids in (t.groups or [t.vertex_ids])))
             rel_dist[key] = np.maximum(rel_dist.get(key, per_side), per_side)  # every side must touch
             if t.alternative is not None:
                 option_of[key] = t.alternative
         chosen = _chosen_options(rel_dist, option_of)
-        touch_dist = [(t, self_contact_distance(verts, t.ids, t.surface_ids)) for t in problem.touches]
+        touch_dist = [(t, surface_gap(verts, t.ids, t.surface_ids).cpu().numpy()) for t in problem.touches]
     rows = []
     for b in range(verts.shape[0]):
         relations = [{"body_part": k[0], "object_part": k[1], "kind": k[2], "distance": round(float(v[b]), 4),
-                      "holds": bool(v[b] <= measure.CONTACT_TOLERANCE)} for k, v in rel_dist.items()
+                      "holds": bool(v[b] <= tol.CONTACT)} for k, v in rel_dist.items()
                      if k not in option_of or chosen[option_of[k][0]][b] == option_of[k][1]]
         posecodes = problem.text.check(joints, index=b) if problem.text is not None else []
         touches = [{"body_part": t.contact.body_part, "surface": t.contact.surface, "apart": t.contact.apart,
@@ -54,7 +54,7 @@ def verify_candidates(problem, verts: torch.Tensor, joints: torch.Tensor, terms:
             "posecodes": posecodes,
             "self_contacts": touches,
             "checks_passed": sum(r["holds"] for r in relations) + sum(p["holds"] for p in posecodes)
-            + sum(t["holds"] for t in touches) + int(nc >= measure.NON_COLLISION_MIN),
+            + sum(t["holds"] for t in touches) + int(nc >= tol.NON_COLLISION_MIN),
             "checks_total": len(relations) + len(posecodes) + len(touches) + 1,
         })
     return rows
@@ -69,21 +69,9 @@ def _chosen_options(rel_dist: dict, option_of: dict) -> dict:
     return {g: np.array(list(per))[np.argmin(np.stack(list(per.values())), 0)] for g, per in worst.items()}
 
 
-def self_contact_distance(verts: torch.Tensor, ids: np.ndarray, surface_ids: np.ndarray, chunk: int = 512) -> np.ndarray:
-    """(B,) closest distance on the full mesh between a body part's vertices and a surface of the
-    same body (every vertex of the part against every vertex of the surface, in chunks)."""
-    a = verts[:, torch.as_tensor(ids)]
-    best = None
-    for k in range(0, len(surface_ids), chunk):
-        b = verts[:, torch.as_tensor(surface_ids[k:k + chunk])]
-        d = torch.cdist(a, b).flatten(1).amin(1)
-        best = d if best is None else torch.minimum(best, d)
-    return best.cpu().numpy()
-
-
 def touch_holds(distance: float, apart: bool) -> bool:
-    """A self-contact holds within the contact tolerance; parts kept apart, beyond SELF_APART."""
-    return distance > SELF_APART if apart else distance <= measure.CONTACT_TOLERANCE
+    """A self-contact holds within the contact tolerance; parts kept apart, beyond `tolerances.APART`."""
+    return distance > tol.APART if apart else distance <= tol.CONTACT
 
 
 def rank_candidates(rows: list[dict]) -> list[int]:

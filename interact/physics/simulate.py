@@ -17,6 +17,7 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
+from interact import measure
 from interact.errors import InteractError
 from interact.physics.body_model import DENSITY, PhysicsBody, build_body
 from interact.physics.mjcf import ModelSettings, model_xml
@@ -130,9 +131,9 @@ def support_margin(com: np.ndarray, vertices: np.ndarray, sdf: np.ndarray, touch
 def _depths(scene, vertices: np.ndarray, subset: np.ndarray) -> np.ndarray:
     """(T,) deepest penetration per frame: every vertex in the first and last frames, an even
     subset of the surface in between."""
-    depth = -scene.sdf(vertices[:, subset]).min(1)
-    depth[[0, -1]] = -scene.sdf(vertices[[0, -1]]).min(1)
-    return np.maximum(depth, 0.0)
+    depth = measure.deepest_penetration(scene.sdf(vertices[:, subset]))
+    depth[[0, -1]] = measure.deepest_penetration(scene.sdf(vertices[[0, -1]]))
+    return depth
 
 
 def _addresses(m, pb: PhysicsBody):

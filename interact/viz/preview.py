@@ -6,6 +6,8 @@ from pathlib import Path
 
 import numpy as np
 
+from interact.body.facing import across, forward
+
 BODY_RGB = (0.90, 0.55, 0.35)
 PART_RGB = (0.35, 0.65, 0.95)   # the object parts the prompt asks the body to touch
 SCENE_RGB = (0.72, 0.72, 0.75)
@@ -68,11 +70,9 @@ def clear_views(scene, vertices: np.ndarray, front_az: float, n: int = 3) -> lis
 
 
 def body_azimuth(joints: np.ndarray) -> float:
-    """Camera azimuth (degrees, the render convention) that looks at the body's front: the body's
-    forward is the cross product of its right-to-left hip axis and world up."""
-    left = joints[1] - joints[2]            # right hip -> left hip
-    fwd = np.cross(left, np.array([0.0, 0.0, 1.0]))
-    fwd[2] = 0.0
+    """Camera azimuth (degrees, the render convention) that looks at the body's front, the body's
+    forward across its hips (`interact.body.facing`)."""
+    fwd = forward(across(joints, shoulders=False))
     if np.linalg.norm(fwd) < 1e-6:
         return 0.0
     fwd /= np.linalg.norm(fwd)

@@ -5,10 +5,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from interact import measure
+from interact import measure, tolerances
 from interact.result import ResultFolder
 
-CONTACT_RADIUS = measure.CONTACT_TOLERANCE   # metres: vertices this near an object show as contacts
+CONTACT_RADIUS = tolerances.CONTACT   # metres: vertices this near an object show as contacts
 
 
 def candidate_scores(data: ResultFolder, i: int, vertices: np.ndarray, sdf: np.ndarray | None = None) -> dict:
@@ -22,7 +22,7 @@ def candidate_scores(data: ResultFolder, i: int, vertices: np.ndarray, sdf: np.n
         if r["object_part"] not in names:
             continue
         dist = measure.relation_distance_sided(data.scene, data.body.parts, vertices, r["body_part"], r["object_part"])
-        rels.append({**r, "distance": dist, "holds": dist <= measure.CONTACT_TOLERANCE})
+        rels.append({**r, "distance": dist, "holds": dist <= tolerances.CONTACT})
     return {
         "candidate": i,
         "rank": data.order.index(i) + 1,
@@ -63,10 +63,8 @@ def format_title(s: dict, prompt: str) -> str:
 def self_touching(data: ResultFolder, vertices: np.ndarray) -> np.ndarray:
     """(V,) bool: the body vertices of the prompt's body-to-body contacts (a hand on the forehead)
     that lie within `CONTACT_RADIUS` of the other surface, on the posed `vertices`."""
-    from scipy.spatial import cKDTree
-
     from interact.body.parts_vocab import sided
-    from interact.body.self_contact import surface
+    from interact.body.self_contact import surface, touching
 
     mask = np.zeros(len(vertices), bool)
     parts = data.body.parts
@@ -78,8 +76,7 @@ def self_touching(data: ResultFolder, vertices: np.ndarray) -> np.ndarray:
             a = np.asarray(parts.get(side, []))
             if not len(a) or not len(b):
                 continue
-            near_a = cKDTree(vertices[b]).query(vertices[a], distance_upper_bound=CONTACT_RADIUS)[0] <= CONTACT_RADIUS
-            near_b = cKDTree(vertices[a]).query(vertices[b], distance_upper_bound=CONTACT_RADIUS)[0] <= CONTACT_RADIUS
-            mask[a[near_a]] = True
-            mask[b[near_b]] = True
+            near_a, near_b = touching(vertices, a, b, CONTACT_RADIUS)
+            mask[near_a] = True
+            mask[near_b] = True
     return mask

@@ -31,9 +31,8 @@ def drive(model, phrases: list[str], start: torch.Tensor, iters: int = 100, lr: 
     """Optimise one body per phrase from `start` (B, 63). Returns (body_pose, [rows]) where each row
     says which posecodes and touches hold on the full mesh."""
     from interact.body.prior import joint_limits, limit_penalty
-    from interact.body.self_contact import SelfContact, soft_closest, surface
+    from interact.body.self_contact import SelfContact, soft_closest, surface, surface_gap
     from interact.body.subset import even_subset
-    from interact.optim.verify import self_contact_distance
     from interact.text.pose.score import TextScore
 
     B = len(phrases)
@@ -75,7 +74,7 @@ def drive(model, phrases: list[str], start: torch.Tensor, iters: int = 100, lr: 
     rows = []
     for b, ts in enumerate(scores):
         checks = ts.check(full.joints[b:b + 1])
-        gaps = {f"{part} on {surf}": float(self_contact_distance(full.vertices[b:b + 1], a, s[even_subset(v[s], 400)])[0])
+        gaps = {f"{part} on {surf}": float(surface_gap(full.vertices[b], a, s[even_subset(v[s], 400)]))
                 for bb, part, surf, a, s, _, _ in touches if bb == b}
         rows.append({"phrase": phrases[b], "actions": [m.action for m in ts.actions],
                      "posecodes": {r["id"]: r["holds"] for r in checks},

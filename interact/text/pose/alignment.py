@@ -24,6 +24,7 @@ import torch
 import torch.nn as nn
 import torch.nn.functional as F
 
+from interact.body.facing import across, forward
 from interact.body.lbs import KinematicChain
 from interact.body.rotations import axis_angle_to_matrix, matrix_to_rot6d
 from interact.text.pose.features import JOINT
@@ -64,15 +65,14 @@ def forward_kinematics(rest: torch.Tensor, rotmats: torch.Tensor, root: torch.Te
 
 
 def heading_frame(joints: torch.Tensor) -> torch.Tensor:
-    """(B,3,3) rows: left, forward, up of the body's heading (world +Z up)."""
-    J = JOINT
-    left = (joints[:, J["left_hip"]] - joints[:, J["right_hip"]]) + (joints[:, J["left_shoulder"]] - joints[:, J["right_shoulder"]])
+    """(B,3,3) rows: left, forward, up of the body's heading (`interact.body.facing`, flat on the
+    floor; world +Z up)."""
+    left = across(joints, JOINT)
     left = torch.stack([left[:, 0], left[:, 1], torch.zeros_like(left[:, 0])], -1)
     left = F.normalize(left + torch.tensor([1e-6, 0, 0], dtype=left.dtype), dim=-1)
     up = torch.zeros_like(left)
     up[:, 2] = 1
-    fwd = torch.cross(left, up, dim=-1)
-    return torch.stack([left, fwd, up], 1)
+    return torch.stack([left, forward(left, up), up], 1)
 
 
 def pose_features(rotmats: torch.Tensor, root: torch.Tensor, joints: torch.Tensor) -> torch.Tensor:

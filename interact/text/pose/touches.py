@@ -7,7 +7,7 @@
 The captioner mentions them, so the learned pose-text model is trained on captions that say where
 the hands rest, and the report's "what the body does" says it too. Each surface is an even sample
 of its vertices (`body.self_contact.surface`); a touch holds when the two samples come within
-TOUCH_TOL of each other, which on the full mesh is the report's 2 cm contact tolerance.
+`tolerances.TOUCH_SAMPLES` of each other, which on the full mesh is the report's 2 cm contact tolerance.
 """
 
 from __future__ import annotations
@@ -15,9 +15,10 @@ from __future__ import annotations
 import numpy as np
 import torch
 
+from interact import tolerances as tol
+from interact.body.self_contact import surface_gap
 from interact.text.pose.actions import OTHER, SIDES, load
 
-TOUCH_TOL = 0.025        # metres between the two samples (a sample is up to ~1 cm off the nearest vertex)
 PART_SAMPLE, SURFACE_SAMPLE = 60, 160
 
 # the surfaces a hand rests on, as (surface, needs the hand's own side "s" / the other side "o" / none)
@@ -103,16 +104,16 @@ def gaps(model, vertices: torch.Tensor, pairs=CANDIDATES) -> torch.Tensor:
     out = torch.empty(V.shape[0], len(key))
     with torch.no_grad():
         for k in range(len(key)):
-            out[:, k] = torch.cdist(V[:, smp.a[k]], V[:, smp.b[k]]).flatten(1).min(1).values
+            out[:, k] = surface_gap(V, smp.a[k], smp.b[k])
     return out
 
 
-def detect(model, vertices: torch.Tensor, pairs=CANDIDATES, tol: float = TOUCH_TOL) -> list[list[tuple[str, str]]]:
-    """Per pose, the pairs whose surfaces touch (within `tol`), closest first."""
+def detect(model, vertices: torch.Tensor, pairs=CANDIDATES, within: float = tol.TOUCH_SAMPLES) -> list[list[tuple[str, str]]]:
+    """Per pose, the pairs whose surfaces touch (within `within`), closest first."""
     g = gaps(model, vertices, pairs)
     out = []
     for row in g:
-        hit = torch.nonzero(row <= tol).flatten()
+        hit = torch.nonzero(row <= within).flatten()
         out.append([pairs[k] for k in hit[torch.argsort(row[hit])].tolist()])
     return out
 
