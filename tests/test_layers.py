@@ -1,6 +1,7 @@
 """The package's imports only go down: each top-level part of `interact` imports only parts below
-it in LAYERS (read from the source, every `import` and `from ... import`, also inside functions),
-and no module imports round a loop."""
+it in LAYERS, each part of `text` only parts below it in TEXT_LAYERS (read from the source, every
+`import` and `from ... import`, also inside functions); no module imports round a loop, and at no
+level of the package do its sub-packages import each other round a loop."""
 
 from __future__ import annotations
 
@@ -11,26 +12,27 @@ import interact
 
 ROOT = Path(interact.__file__).resolve().parent
 # lowest first; a part may import the parts before it, never one after it
-LAYERS = ["errors", "tolerances", "io", "body", "scene", "text", "measure", "result", "optim", "physics", "motion", "eval",
-          "viz", "cli"]
+LAYERS = ["errors", "tolerances", "io", "body", "scene", "text", "measure", "result", "optim", "physics", "motion",
+          "eval", "viz", "cli"]
+TEXT_LAYERS = ["encoder", "pose", "language"]     # inside `text`: the encoder, pose meaning, then language
 TOP = {"__init__", "__main__"}   # the package's own entry points
 
 
-def _modules() -> dict[str, Path]:
+def modules(root: Path) -> dict[str, Path]:
+    """Dotted module name -> file, for the package at `root`."""
     out = {}
-    for path in ROOT.rglob("*.py"):
-        rel = path.relative_to(ROOT.parent).with_suffix("")
-        parts = list(rel.parts)
+    for path in root.rglob("*.py"):
+        parts = list(path.relative_to(root.parent).with_suffix("").parts)
         if parts[-1] == "__init__":
             parts = parts[:-1]
         out[".".join(parts)] = path
     return out
 
 
-def _imports(name: str, path: Path) -> set[str]:
-    """Fully qualified interact modules that `name` imports."""
+def imports(name: str, path: Path, package: str) -> set[str]:
+    """Fully qualified modules of `package` that module `name` imports."""
     tree = ast.parse(path.read_text(), filename=str(path))
-    package = name if path.name == "__init__.py" else name.rsplit(".", 1)[0]
+    here = name if path.name == "__init__.py" else name.rsplit(".", 1)[0]
     found = set()
     for node in ast.walk(tree):
         if isinstance(node, ast.Import):
@@ -38,53 +40,58 @@ def _imports(name: str, path: Path) -> set[str]:
         elif isinstance(node, ast.ImportFrom):
             base = node.module or ""
             if node.level:
-                anchor = package.split(".")
+                anchor = here.split(".")
                 anchor = anchor[:len(anchor) - (node.level - 1)]
                 base = ".".join(anchor + ([base] if base else []))
             found.add(base)
             found |= {f"{base}.{a.name}" for a in node.names}
-    return {m for m in found if m == "interact" or m.startswith("interact.")}
+    return {m for m in found if m == package or m.startswith(package + ".")}
 
 
-def _part(module: str) -> str | None:
+def graph(root: Path) -> dict[str, set[str]]:
+    """Module -> the package's modules it imports."""
+    mods = modules(root)
+    return {name: {m for m in imports(name, path, root.name) if m in mods} for name, path in mods.items()}
+
+
+def part(module: str, depth: int = 1) -> str | None:
+    """The part of `module` `depth` levels below the package (`interact.text.pose.score`, 2 -> `pose`)."""
     bits = module.split(".")
-    return bits[1] if len(bits) > 1 else None
+    return bits[depth] if len(bits) > depth else None
 
 
-MODULES = _modules()
-GRAPH = {name: {m for m in _imports(name, path) if m in MODULES} for name, path in MODULES.items()}
-
-
-def test_every_part_has_a_layer():
-    parts = {_part(m) for m in MODULES} - {None} - TOP
-    assert parts <= set(LAYERS), f"add {sorted(parts - set(LAYERS))} to LAYERS"
-
-
-def test_imports_only_go_down():
-    rank = {p: i for i, p in enumerate(LAYERS)}
+def upward(g: dict[str, set[str]], layers: list[str], inside: str | None = None) -> list[str]:
+    """Imports that run up `layers`: between the top-level parts, or between the parts of the
+    sub-package `inside`."""
+    depth = 1 if inside is None else 2
+    rank = {p: i for i, p in enumerate(layers)}
     wrong = []
-    for name, deps in GRAPH.items():
-        here = _part(name)
+    for name, deps in g.items():
+        if inside is not None and part(name) != inside:
+            continue
+        here = part(name, depth)
         if here is None or here in TOP:
             continue
         for dep in deps:
-            there = _part(dep)
+            if inside is not None and part(dep) != inside:
+                continue
+            there = part(dep, depth)
             if there is not None and there != here and there not in TOP and rank[there] > rank[here]:
                 wrong.append(f"{name} imports {dep}")
-    assert not wrong, "imports that run back up:\n" + "\n".join(sorted(wrong))
+    return sorted(wrong)
 
 
-def test_no_import_circles():
-    # Tarjan's strongly connected components over module imports (a package's __init__ that
-    # re-exports its own submodules is not a circle: edges into a package from inside it are dropped)
-    graph = {n: {d for d in deps if not n.startswith(d + ".")} for n, deps in GRAPH.items()}
-    index, low, stack, on, circles = {}, {}, [], set(), []
+def circles(g: dict[str, set[str]]) -> list[list[str]]:
+    """Strongly connected components of more than one node (Tarjan). A package's __init__ that
+    re-exports its own submodules is not a circle: edges into a package from inside it are dropped."""
+    g = {n: {d for d in deps if not n.startswith(d + ".")} for n, deps in g.items()}
+    index, low, stack, on, out = {}, {}, [], set(), []
 
     def visit(v):
         index[v] = low[v] = len(index)
         stack.append(v)
         on.add(v)
-        for w in graph[v]:
+        for w in g.get(v, ()):
             if w not in index:
                 visit(w)
                 low[v] = min(low[v], low[w])
@@ -99,16 +106,85 @@ def test_no_import_circles():
                 if w == v:
                     break
             if len(comp) > 1:
-                circles.append(sorted(comp))
+                out.append(sorted(comp))
 
-    for v in graph:
+    for v in list(g):
         if v not in index:
             visit(v)
-    assert not circles, f"import circles: {circles}"
+    return out
 
 
-def test_the_checker_sees_a_violation():
-    """The rules above can fail: a scene module importing viz would be caught."""
-    rank = {p: i for i, p in enumerate(LAYERS)}
-    assert rank[_part("interact.viz.render")] > rank[_part("interact.scene.scene")]
-    assert "interact.io" in _imports("interact.result", MODULES["interact.result"])
+def subpackage_circles(g: dict[str, set[str]], packages: set[str]) -> list[list[str]]:
+    """Circles between the sub-packages of one package: every module inside a sub-package counts
+    as that sub-package (`interact.text.pose.score` -> `interact.text.pose`), at every level."""
+    out = []
+    for pkg in sorted(packages):
+        subs = {p for p in packages if p.rsplit(".", 1)[0] == pkg}
+        if len(subs) < 2:
+            continue
+
+        def owner(m):
+            return next((s for s in subs if m == s or m.startswith(s + ".")), None)
+
+        contracted: dict[str, set[str]] = {s: set() for s in subs}
+        for name, deps in g.items():
+            a = owner(name)
+            if a is not None:
+                contracted[a] |= {b for b in map(owner, deps) if b is not None and b != a}
+        out += circles(contracted)
+    return out
+
+
+def packages(root: Path) -> set[str]:
+    return {name for name, path in modules(root).items() if path.name == "__init__.py"}
+
+
+GRAPH = graph(ROOT)
+
+
+def test_every_part_has_a_layer():
+    parts = {part(m) for m in GRAPH} - {None} - TOP
+    assert parts <= set(LAYERS), f"add {sorted(parts - set(LAYERS))} to LAYERS"
+    text = {part(m, 2) for m in GRAPH if part(m) == "text"} - {None} - TOP
+    assert text <= set(TEXT_LAYERS), f"add {sorted(text - set(TEXT_LAYERS))} to TEXT_LAYERS"
+
+
+def test_imports_only_go_down():
+    wrong = upward(GRAPH, LAYERS) + upward(GRAPH, TEXT_LAYERS, inside="text")
+    assert not wrong, "imports that run back up:\n" + "\n".join(wrong)
+
+
+def test_no_import_circles():
+    assert not circles(GRAPH), f"import circles: {circles(GRAPH)}"
+
+
+def test_no_circles_between_subpackages():
+    found = subpackage_circles(GRAPH, packages(ROOT))
+    assert not found, f"sub-packages that import each other: {found}"
+
+
+def test_the_checker_sees_a_violation(tmp_path):
+    """A package with a scene module importing viz, a text.pose module importing text.language,
+    two modules importing each other and two sub-packages importing each other: every rule fails."""
+    pkg = tmp_path / "interact"
+    files = {
+        "__init__.py": "",
+        "scene/__init__.py": "",
+        "scene/scene.py": "from interact.viz.render import draw\n",
+        "viz/__init__.py": "",
+        "viz/render.py": "def draw():\n    from . import colours\n",
+        "viz/colours.py": "from interact.viz import render\n",
+        "text/__init__.py": "",
+        "text/pose/__init__.py": "",
+        "text/pose/score.py": "from interact.text.language import parse\n",
+        "text/language/__init__.py": "",
+        "text/language/parse.py": "import interact.text.pose.score\n",
+    }
+    for rel, src in files.items():
+        (pkg / rel).parent.mkdir(parents=True, exist_ok=True)
+        (pkg / rel).write_text(src)
+    g = graph(pkg)
+    assert upward(g, LAYERS) == ["interact.scene.scene imports interact.viz.render"]
+    assert "interact.text.pose.score imports interact.text.language.parse" in upward(g, TEXT_LAYERS, inside="text")
+    assert ["interact.viz.colours", "interact.viz.render"] in circles(g)
+    assert subpackage_circles(g, packages(pkg)) == [["interact.text.language", "interact.text.pose"]]

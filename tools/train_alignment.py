@@ -270,7 +270,7 @@ def joints_of(rest, body_pose, root):
 
 
 def embed_texts(texts: list[str], log) -> torch.Tensor:
-    from interact.text.language.encoder import get_encoder
+    from interact.text.encoder import get_encoder
 
     uniq = sorted(set(texts))
     t0 = time.time()
@@ -379,7 +379,7 @@ def drive_to_text(model: AlignmentModel, body, prompts, mode: str, steps: int = 
     prompt selects hold, and its touches are within 2 cm on the full mesh."""
     from interact.body.prior import joint_limits, limit_penalty
     from interact.body.self_contact import SelfContact, soft_closest
-    from interact.text.language.encoder import encode
+    from interact.text.encoder import encode
     from interact.text.pose.score import TextScore
     from interact.text.pose.touches import _Samples, gaps
 

@@ -101,7 +101,7 @@ class Problem:
             phrases = phrases or [c for _, c in rules]
             # secondary term: the wordless pose encoder (OOHMG-style), smoothed over noisy copies
             from interact.text.pose.alignment import AlignmentModel
-            from interact.text.language.encoder import encode
+            from interact.text.encoder import encode
 
             self.align = AlignmentModel.load()
             self.align_text = torch.as_tensor(encode([", ".join(phrases)])[0])

@@ -1,5 +1,6 @@
-"""Text, in two parts: language (`text.language`: the offline sentence encoder, clauses, the parser
-into an intent) and pose meaning (`text.pose`: posecodes, postures, captions, scores, alignment).
+"""Text: the offline sentence encoder (`text.encoder`), pose meaning (`text.pose`: posecodes,
+postures, captions, scores, alignment) and language (`text.language`: word lists, clauses, the
+parser into an intent), in that order: language reads pose meaning, never the other way round.
 
 Exports resolve lazily (PEP 562), so `import interact.text` imports neither torch nor the model.
 """
@@ -8,9 +9,9 @@ from importlib import import_module
 
 # public name -> module that defines it (add entries here; keep this file import-free)
 _EXPORTS = {
-    "TextEncoder": "interact.text.language.encoder",
-    "encode": "interact.text.language.encoder",
-    "get_encoder": "interact.text.language.encoder",
+    "TextEncoder": "interact.text.encoder",
+    "encode": "interact.text.encoder",
+    "get_encoder": "interact.text.encoder",
     "Intent": "interact.text.language.intent",
     "Relation": "interact.text.language.intent",
     "parse": "interact.text.language.parse",

@@ -34,7 +34,7 @@ def test_record_says_how(model):
 
 
 def test_score_is_smoothed_and_differentiable(model):
-    from interact.text.language.encoder import encode
+    from interact.text.encoder import encode
 
     t = torch.as_tensor(encode("raising both hands above the head"))[0]
     bp = torch.zeros(3, 63, requires_grad=True)
@@ -53,7 +53,7 @@ def test_heldout_retrieval(model, tool):
     """Unseen poses (another seed), paraphrased captions (another caption seed): well above chance."""
     from interact.body.rotations import axis_angle_to_matrix  # noqa: F401  (the tool's own imports)
     from interact.text.pose import captioner
-    from interact.text.language.encoder import encode
+    from interact.text.encoder import encode
 
     n = 200
     g = torch.Generator().manual_seed(4242)
@@ -71,7 +71,7 @@ def test_heldout_retrieval_of_self_contacts_and_actions(model, tool):
     """Unseen poses driven toward actions and self-contacts (another seed), captioned with what
     their meshes touch and the action they make, named by the held-out paraphrases: well above chance."""
     from interact.body import BodyModel
-    from interact.text.language.encoder import encode
+    from interact.text.encoder import encode
 
     body = BodyModel.default()
     n = 48

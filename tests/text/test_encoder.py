@@ -6,7 +6,7 @@ import sys
 import numpy as np
 import pytest
 
-from interact.text.language.encoder import DIM, TextEncoder, get_encoder
+from interact.text.encoder import DIM, TextEncoder, get_encoder
 
 SENTENCES = [
     "sitting on the bench",
@@ -77,7 +77,7 @@ def test_disk_cache_hit(tmp_path, ours):
 
 
 def test_env_cache_dir_and_singleton(tmp_path, monkeypatch):
-    from interact.text.language import encoder as mod
+    from interact.text import encoder as mod
 
     monkeypatch.setenv("INTERACT_CACHE_DIR", str(tmp_path))
     assert mod.cache_dir() == tmp_path / "embeddings"
@@ -87,7 +87,7 @@ def test_env_cache_dir_and_singleton(tmp_path, monkeypatch):
 def test_package_import_is_light():
     code = "import sys, interact.text; assert 'torch' not in sys.modules; print(interact.text.encode.__module__)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    assert out.stdout.strip() == "interact.text.language.encoder"
+    assert out.stdout.strip() == "interact.text.encoder"
 
 
 def test_bad_cache_file_is_a_miss(tmp_path, ours):

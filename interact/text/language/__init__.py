@@ -1,1 +1,1 @@
-"""Language: the offline sentence encoder, word lists, clauses and the parser (prompt -> Intent)."""
+"""Language: word lists, clauses and the parser (prompt -> Intent)."""

@@ -525,7 +525,7 @@ def parse(prompt: str, scene=None, encoder=None) -> Intent:
     if scene is None:
         scene = FloorOnly()
     if encoder is None:
-        from interact.text.language.encoder import get_encoder
+        from interact.text.encoder import get_encoder
 
         encoder = get_encoder()
     return _parse(Matcher(scene, encoder), prompt.strip())

@@ -336,7 +336,7 @@ def _neutral(clause: str) -> tuple[str, str | None, bool]:
 
 @lru_cache(maxsize=1)
 def _vocab():
-    from interact.text.language.encoder import encode
+    from interact.text.encoder import encode
 
     from interact.text.pose.actions import load
 
@@ -355,7 +355,7 @@ def _vocab():
 
 def _sims(text: str) -> dict[str, tuple[float, str]]:
     """concept -> (best similarity, best phrasing) for one side-neutral clause."""
-    from interact.text.language.encoder import encode
+    from interact.text.encoder import encode
 
     names, texts, emb = _vocab()
     e = np.asarray(encode([text]), dtype=np.float32)[0]
