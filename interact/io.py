@@ -1,6 +1,6 @@
-"""Writing folders safely (everything goes to a temporary folder beside the target and is moved
-into place only when complete, so no half-written folder ever looks like a result), and making
-data JSON-ready."""
+"""Writing files and folders safely (everything goes to a temporary file or folder beside the
+target and is moved into place only when complete, so no half-written file or folder ever looks
+like a result or a cache entry), the cache folders, and making data JSON-ready."""
 
 from __future__ import annotations
 
@@ -33,6 +33,68 @@ def atomic_folder(out: str | Path, overwrite: bool = False):
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
+
+
+@contextmanager
+def atomic_file(path: str | Path):
+    """`with atomic_file(path) as tmp:` write the file `tmp` (beside `path`, with its suffix); when
+    the block ends well `tmp` replaces `path` in one step, on any error it is removed."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.tmp-", suffix=path.suffix)
+    os.close(fd)
+    try:
+        yield Path(tmp)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def write_bytes(path: str | Path, data: bytes) -> None:
+    """Write `data` to `path` atomically (`atomic_file`)."""
+    with atomic_file(path) as tmp:
+        tmp.write_bytes(data)
+
+
+def save_npz(path: str | Path, **arrays) -> None:
+    """`numpy.savez(path, **arrays)`, atomically (`atomic_file`)."""
+    import numpy as np
+
+    with atomic_file(path) as tmp:
+        np.savez(tmp, **arrays)
+
+
+def content_hash(*parts) -> str:
+    """The sha256 hex digest of `parts` in order (text as utf-8, bytes, numpy arrays as their bytes
+    in C order): the name of a cache entry keyed by what it was computed from."""
+    import hashlib
+
+    import numpy as np
+
+    h = hashlib.sha256()
+    for p in parts:
+        h.update(p.encode() if isinstance(p, str) else p if isinstance(p, bytes) else np.ascontiguousarray(p).tobytes())
+    return h.hexdigest()
+
+
+def cached_npz(path: str | Path, compute, use_cache: bool = True) -> tuple[dict, bool]:
+    """The arrays in the cache file `path`, or else `compute()`'s (a dict of arrays), saved at
+    `path` atomically; (arrays, whether they came from the cache). A damaged file is computed
+    again; without `use_cache` the file is neither read nor written."""
+    import numpy as np
+
+    path = Path(path)
+    if use_cache and path.is_file():
+        try:
+            with np.load(path) as z:
+                return {k: z[k] for k in z.files}, True
+        except (OSError, ValueError, KeyError, EOFError):
+            pass
+    arrays = compute()
+    if use_cache:
+        save_npz(path, **arrays)
+    return arrays, False
 
 
 def cache_dir(kind: str) -> Path:

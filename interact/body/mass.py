@@ -5,7 +5,6 @@ that make a vertex average a centre of mass. Used by the simulator and the optim
 
 from __future__ import annotations
 
-import hashlib
 from functools import lru_cache
 
 import numpy as np
@@ -33,33 +32,23 @@ def mass_properties(v_rest: np.ndarray, faces: np.ndarray, vertex_segment: np.nd
     """{segment: (mass, com (3,), inertia about com (3,3), volume)} and {"volume": mesh volume}, from
     voxels inside the closed rest mesh, each given to its nearest vertex's segment. Cached per shape,
     in memory and on disk (`$INTERACT_CACHE_DIR/physics`)."""
-    import os
-    import tempfile
+    from interact import io
 
-    from interact.io import cache_dir
-
-    h = hashlib.sha256(f"mass-v1-{VOXEL}-{density}".encode())
-    for a in (v_rest, faces, vertex_segment):
-        h.update(np.ascontiguousarray(a).tobytes())
-    key = h.hexdigest()[:32]
+    key = io.content_hash(f"mass-v1-{VOXEL}-{density}", v_rest, faces, vertex_segment)[:32]
     if key in _MASS_CACHE:
         return _MASS_CACHE[key]
-    path = cache_dir("physics") / f"mass_{key}.npz"
-    if path.is_file():
-        with np.load(path) as z:
-            out = {"volume": float(z["volume"])}
-            for s, m, c, i, v in zip(z["segments"], z["mass"], z["com"], z["inertia"], z["seg_volume"]):
-                out[int(s)] = (float(m), c, i, float(v))
-    else:
+
+    def compute() -> dict:
         out = _integrate(v_rest, faces, vertex_segment, density)
         segs = sorted(k for k in out if k != "volume")
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".npz")
-        os.close(fd)
-        np.savez(tmp, volume=out["volume"], segments=np.array(segs), mass=np.array([out[k][0] for k in segs]),
-                 com=np.array([out[k][1] for k in segs]), inertia=np.array([out[k][2] for k in segs]),
-                 seg_volume=np.array([out[k][3] for k in segs]))
-        os.replace(tmp, path)
+        return dict(volume=out["volume"], segments=np.array(segs), mass=np.array([out[k][0] for k in segs]),
+                    com=np.array([out[k][1] for k in segs]), inertia=np.array([out[k][2] for k in segs]),
+                    seg_volume=np.array([out[k][3] for k in segs]))
+
+    z = io.cached_npz(io.cache_dir("physics") / f"mass_{key}.npz", compute)[0]
+    out = {"volume": float(z["volume"])}
+    for s, m, c, i, v in zip(z["segments"], z["mass"], z["com"], z["inertia"], z["seg_volume"]):
+        out[int(s)] = (float(m), c, i, float(v))
     _MASS_CACHE[key] = out
     return out
 

@@ -50,9 +50,10 @@ def run(args: argparse.Namespace) -> int:
         print(f"interact: warning: {w}", file=sys.stderr)
     draw = None if args.no_picture else draw_preview
     if args.physics or result.config.physics:
-        from interact.cli.simulate import physics_stage
+        from interact.physics.stability import physics_stage
 
-        draw = physics_stage(result, draw)
+        draw, line = physics_stage(result, draw)
+        print(f"physics    {line}", file=sys.stderr)
     result.save(out, overwrite=args.overwrite, draw=draw)
     print(result.summary())
     print(f"wrote      {out}/ ({', '.join(f for f in RESULT_FILES if (out / f).exists())})")

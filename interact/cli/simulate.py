@@ -3,17 +3,11 @@
 from __future__ import annotations
 
 import argparse
-import json
-import os
 import sys
-import tempfile
 import time
 from pathlib import Path
 
-import numpy as np
-
 OUTPUTS = ("simulation.json", "simulation.npz", "simulation.png", "simulation.gif")
-STRIP_FRAMES = 5     # columns of the picture strip, evenly over the run
 
 
 def register(sub) -> None:
@@ -62,12 +56,14 @@ def run(args: argparse.Namespace) -> int:
     out.mkdir(parents=True, exist_ok=True)
     for f in existing:              # --overwrite: no picture of an earlier run stays beside the new figures
         (out / f).unlink()
-    write_npz(out / "simulation.npz", sim, result.body)
+    sim.save_npz(out / "simulation.npz", result.body)
     if not args.no_picture:
+        from interact.viz.simulation import draw_simulation
+
         t0 = time.perf_counter()
-        draw(sim, result.scene, result.body, out)
+        draw_simulation(sim, result.scene, result.body, out)
         sim.report["timings"]["pictures"] = round(time.perf_counter() - t0, 3)
-    _atomic_write(out / "simulation.json", json.dumps(sim.report, indent=2).encode())
+    sim.save_report(out / "simulation.json")
     print(summary(sim.report))
     print(f"wrote      {out}/ ({', '.join(f for f in OUTPUTS if (out / f).exists())})")
     return 0
@@ -98,119 +94,3 @@ def summary(r: dict) -> str:
     lines += [f"warning    {w}" for w in r.get("warnings", [])]
     lines.append("time       " + "  ".join(f"{k} {v:.2f}s" for k, v in r["timings"].items()))
     return "\n".join(lines)
-
-
-def write_npz(path: Path, sim, body) -> None:
-    """Frames as a result.npz: the final state as the body (`global_orient` ... (1, D), `vertices`,
-    `joints`), every frame as a candidate (`candidates_<name>` (T, D)), plus `times` and `fps`."""
-    arrays = {k: v[-1:] for k, v in sim.frames.items()}
-    arrays.update({f"candidates_{k}": v for k, v in sim.frames.items()})
-    arrays.update(vertices=sim.vertices[-1].astype(np.float32), joints=sim.joints[-1].astype(np.float32),
-                  faces=np.asarray(body.faces, np.int64), times=sim.times.astype(np.float32),
-                  fps=np.float32(sim.report["settings"]["fps"]))
-    fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".npz")
-    os.close(fd)
-    np.savez(tmp, **arrays)
-    os.replace(tmp, path)
-
-
-def _atomic_write(path: Path, data: bytes) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=path.suffix)
-    with os.fdopen(fd, "wb") as f:
-        f.write(data)
-    os.replace(tmp, path)
-
-
-def draw(sim, scene, body, out: Path, size=(300, 280)) -> None:
-    """simulation.png (five frames evenly over the run in columns; a front and a side view in rows,
-    labelled) and simulation.gif (the whole run, both views), cameras framed on every frame."""
-    from PIL import Image, ImageDraw
-
-    frames = _render_frames(sim, scene, body, size, step=2)
-    times = sim.times[::2]
-    picks = [int(np.argmin(np.abs(times - t))) for t in np.linspace(0.0, sim.times[-1], STRIP_FRAMES)]
-    r = sim.report
-    verdict = "stable" if r["stable"] else ("fell" if r["fell"] else "moved")
-    w, h = frames[0].size
-    strip = Image.new("RGB", (size[0] * len(picks), 2 * h // 1 + 22), (255, 255, 255))
-    pen = ImageDraw.Draw(strip)
-    for k, i in enumerate(picks):
-        both = frames[i]
-        strip.paste(both.crop((0, 0, size[0], h)), (k * size[0], 22))
-        strip.paste(both.crop((size[0], 0, w, h)), (k * size[0], 22 + h))
-        pen.text((k * size[0] + 8, 28), f"t = {times[i]:.1f} s", fill=(40, 40, 40))
-    pen.text((8, 5), f"{verdict}: root moved {100 * r['root_displacement_m']:.1f} cm, pelvis dropped "
-                     f"{100 * r['pelvis_drop_m']:.1f} cm, penetration {100 * r['penetration']['start_m']:.1f} -> "
-                     f"{100 * r['penetration']['end_m']:.1f} cm", fill=(0, 0, 0))
-    _save_image(strip, out / "simulation.png")
-    gif = [im.convert("P", palette=Image.ADAPTIVE, colors=128) for im in frames]
-    fd, tmp = tempfile.mkstemp(dir=out, suffix=".gif")
-    os.close(fd)
-    gif[0].save(tmp, save_all=True, append_images=gif[1:], duration=int(1000 * (times[1] - times[0])), loop=0)
-    os.replace(tmp, out / "simulation.gif")
-
-
-def _save_image(im, path: Path) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=path.suffix)
-    os.close(fd)
-    im.save(tmp)
-    os.replace(tmp, path)
-
-
-def _render_frames(sim, scene, body, size, step: int):
-    """Every `step`-th frame rendered from the body's front and side (views no object blocks),
-    framed on the body over the whole run: one image per frame, the views side by side."""
-    import trimesh
-    from PIL import Image
-
-    from interact.viz.preview import BODY_RGB, SCENE_RGB, body_azimuth, clear_views
-    from interact.viz.render import render_views
-
-    allv = sim.vertices.reshape(-1, 3)
-    lo, hi = allv.min(0), allv.max(0)
-    target = np.stack([lo - 0.2, hi + 0.2])
-    views = clear_views(scene, sim.vertices[0], body_azimuth(sim.joints[0]), n=2)
-    statics = []
-    for obj in scene.objects:
-        if obj.type == "wall":          # walls hide the body from most cameras
-            continue
-        for mesh in obj.parts.values():
-            if obj.type == "floor":
-                c = allv.mean(0)
-                mesh = trimesh.creation.box(extents=(3.0, 3.0, 0.02))
-                mesh.apply_translation((c[0], c[1], scene.floor_height - 0.01))
-            elif np.any(mesh.bounds[0] > hi + 1.0) or np.any(mesh.bounds[1] < lo - 1.0):
-                continue
-            statics.append((mesh, SCENE_RGB))
-    images = []
-    with tempfile.TemporaryDirectory() as tmp:
-        for i in range(0, len(sim.vertices), step):
-            mesh = trimesh.Trimesh(sim.vertices[i], body.faces, process=False)
-            png = render_views(statics + [(mesh, BODY_RGB)], Path(tmp) / f"{i}.png", views=views, size=size,
-                               target=target)
-            images.append(Image.open(png).convert("RGB"))
-    return images
-
-
-def physics_stage(result, draw=None):
-    """`interact optimise --physics`: re-rank `result` by stability (printing what changed) and
-    return a `draw(result, folder)` that also writes the chosen body's simulation.json / .npz."""
-    from interact.physics.stability import rerank
-
-    t0 = time.perf_counter()
-    info = rerank(result)
-    sim = info.pop("simulation")
-    sim.report["rerank"] = info
-    sim.report["timings"]["rerank"] = round(time.perf_counter() - t0, 3)
-    verdict = "stays put" if info["stable"] else "moves (no candidate with as many checks stays put)"
-    change = f"candidate {info['after']} replaces {info['before']}" if info["changed"] else f"candidate {info['after']} kept"
-    print(f"physics    {change}: {verdict}, root moved {100 * sim.report['root_displacement_m']:.1f} cm "
-          f"({len(info['tried'])} simulated, {time.perf_counter() - t0:.1f} s)", file=sys.stderr)
-
-    def draw_all(res, folder: Path) -> None:
-        if draw is not None:
-            draw(res, folder)
-        write_npz(folder / "simulation.npz", sim, res.body)
-        _atomic_write(folder / "simulation.json", json.dumps(sim.report, indent=2).encode())
-
-    return draw_all

@@ -10,13 +10,12 @@ triangle near the body.
 
 from __future__ import annotations
 
-import hashlib
-import os
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+
+from interact import io
 
 DECOMPOSITION_VERSION = 1
 COACD_THRESHOLD = 0.05     # CoACD's concavity threshold (its default)
@@ -39,9 +38,7 @@ class SceneGeom:
 
 def convex_cache_dir() -> Path:
     """`$INTERACT_CACHE_DIR/convex` (default `~/.cache/interact/convex`), beside the SDF grids."""
-    from interact.io import cache_dir
-
-    return cache_dir("convex")
+    return io.cache_dir("convex")
 
 
 def scene_geoms(scene, region: np.ndarray | None = None, progress=None) -> list[SceneGeom]:
@@ -122,24 +119,19 @@ def _piece(part, vertices, R, t) -> SceneGeom:
 
 def decompose(mesh, progress=None) -> list[np.ndarray]:
     """Convex pieces (vertex arrays) of a closed mesh by CoACD, cached by the mesh's content."""
-    h = hashlib.sha256(f"coacd-v{DECOMPOSITION_VERSION}-{COACD_THRESHOLD}".encode())
-    h.update(np.round(np.asarray(mesh.vertices, np.float64) * 1e6).astype(np.int64).tobytes())
-    h.update(np.asarray(mesh.faces, np.int64).tobytes())
-    path = convex_cache_dir() / f"{h.hexdigest()[:32]}.npz"
-    if path.is_file():
-        with np.load(path) as z:
-            return [z[k] for k in sorted(z.files, key=lambda k: int(k[1:]))]
-    import coacd
+    key = io.content_hash(f"coacd-v{DECOMPOSITION_VERSION}-{COACD_THRESHOLD}",
+                          np.round(np.asarray(mesh.vertices, np.float64) * 1e6).astype(np.int64),
+                          np.asarray(mesh.faces, np.int64))
 
-    if progress:
-        progress(f"convex decomposition of a {len(mesh.faces)}-face solid (once; cached)")
-    coacd.set_log_level("error")
-    pieces = coacd.run_coacd(coacd.Mesh(np.asarray(mesh.vertices, np.float64), np.asarray(mesh.faces, np.int64)),
-                             threshold=COACD_THRESHOLD, preprocess_mode="off", seed=0)
-    out = [np.asarray(v, np.float64) for v, _ in pieces if len(v) >= 4]
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".npz")
-    os.close(fd)
-    np.savez(tmp, **{f"p{i}": v for i, v in enumerate(out)})
-    os.replace(tmp, path)
-    return out
+    def compute() -> dict:
+        import coacd
+
+        if progress:
+            progress(f"convex decomposition of a {len(mesh.faces)}-face solid (once; cached)")
+        coacd.set_log_level("error")
+        pieces = coacd.run_coacd(coacd.Mesh(np.asarray(mesh.vertices, np.float64), np.asarray(mesh.faces, np.int64)),
+                                 threshold=COACD_THRESHOLD, preprocess_mode="off", seed=0)
+        return {f"p{i}": np.asarray(v, np.float64) for i, (v, _) in enumerate(p for p in pieces if len(p[0]) >= 4)}
+
+    z = io.cached_npz(convex_cache_dir() / f"{key[:32]}.npz", compute)[0]
+    return [z[k] for k in sorted(z, key=lambda k: int(k[1:]))]

@@ -12,12 +12,13 @@ Forces and torques are averaged over the last `window` seconds, when a body that
 
 from __future__ import annotations
 
+import json
 import time
 from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
-from interact import measure
+from interact import io, measure
 from interact.errors import InteractError
 from interact.physics.body_model import DENSITY, PhysicsBody, build_body
 from interact.physics.mjcf import ModelSettings, model_xml
@@ -53,6 +54,21 @@ class Simulation:
     @property
     def stable(self) -> bool:
         return bool(self.report["stable"])
+
+    def save_npz(self, path, body) -> None:
+        """The frames as a result.npz (`interact view` reads it): the final state as the body
+        (`global_orient` ... (1, D), `vertices`, `joints`), every frame as a candidate
+        (`candidates_<name>` (T, D)), plus `times` and `fps`. Written atomically."""
+        arrays = {k: v[-1:] for k, v in self.frames.items()}
+        arrays.update({f"candidates_{k}": v for k, v in self.frames.items()})
+        arrays.update(vertices=self.vertices[-1].astype(np.float32), joints=self.joints[-1].astype(np.float32),
+                      faces=np.asarray(body.faces, np.int64), times=self.times.astype(np.float32),
+                      fps=np.float32(self.report["settings"]["fps"]))
+        io.save_npz(path, **arrays)
+
+    def save_report(self, path) -> None:
+        """simulation.json: the report, written atomically."""
+        io.write_bytes(path, json.dumps(self.report, indent=2).encode())
 
 
 def simulate(model, params: dict, scene, relations=(), settings: Settings | None = None, progress=None) -> Simulation:

@@ -99,6 +99,31 @@ def rerank(result, settings: Settings | None = None, progress=None) -> dict:
             "tried": [{k: v for k, v in t.items() if k != "simulation"} for t in tried]}
 
 
+def physics_stage(result, draw=None):
+    """Re-rank `result` by stability (`rerank`, as `interact optimise --physics`). Returns a
+    `draw(result, folder)` for `Result.save` that also writes the chosen body's simulation.json
+    and simulation.npz (after `draw`'s own pictures, when given), and one line saying what changed."""
+    import time
+
+    t0 = time.perf_counter()
+    info = rerank(result)
+    sim = info.pop("simulation")
+    sim.report["rerank"] = info
+    sim.report["timings"]["rerank"] = round(time.perf_counter() - t0, 3)
+    verdict = "stays put" if info["stable"] else "moves (no candidate with as many checks stays put)"
+    change = f"candidate {info['after']} replaces {info['before']}" if info["changed"] else f"candidate {info['after']} kept"
+    line = (f"{change}: {verdict}, root moved {100 * sim.report['root_displacement_m']:.1f} cm "
+            f"({len(info['tried'])} simulated, {time.perf_counter() - t0:.1f} s)")
+
+    def draw_all(res, folder) -> None:
+        if draw is not None:
+            draw(res, folder)
+        sim.save_npz(folder / "simulation.npz", res.body)
+        sim.save_report(folder / "simulation.json")
+
+    return draw_all, line
+
+
 COMPACT = ("stable", "fell", "moved", "root_displacement_m", "root_rotation_deg", "pelvis_drop_m", "head_drop_m",
            "support_share", "support_margin_m", "loads", "peak_penetration_m", "strained_joints", "timings")
 

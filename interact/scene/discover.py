@@ -92,27 +92,18 @@ DISCOVERY_VERSION = 1
 
 def cached_discover(mesh: trimesh.Trimesh, walk_in: bool) -> Discovery:
     """`discover` through a disk cache keyed by the mesh's content (beside the SDF cache)."""
-    import hashlib
+    from interact import io
+
+    key = io.content_hash(f"discover-v{DISCOVERY_VERSION}-{walk_in}",
+                          np.round(np.asarray(mesh.vertices, np.float64) * 1e6).astype(np.int64),
+                          np.asarray(mesh.faces, np.int64))
+    return _from_arrays(io.cached_npz(io.cache_dir("discover") / f"{key[:40]}.npz",
+                                      lambda: _to_arrays(discover(mesh, walk_in)))[0])
+
+
+def _to_arrays(found: Discovery) -> dict:
     import json
-    import os
-    import tempfile
 
-    from interact.scene.sdf import cache_dir
-
-    h = hashlib.sha256(f"discover-v{DISCOVERY_VERSION}-{walk_in}".encode())
-    h.update(np.round(np.asarray(mesh.vertices, np.float64) * 1e6).astype(np.int64).tobytes())
-    h.update(np.asarray(mesh.faces, np.int64).tobytes())
-    path = cache_dir().parent / "discover" / f"{h.hexdigest()[:40]}.npz"
-    if path.exists():
-        try:
-            with np.load(path) as z:
-                return _from_arrays(z)
-        except (OSError, ValueError, KeyError):
-            pass   # a damaged cache file: discover again
-    found = discover(mesh, walk_in)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".tmp.npz")
-    os.close(fd)
     meta = dict(classes=found.classes, floor=found.floor, walk_in=found.walk_in,
                 facing=None if found.facing is None else found.facing.tolist(),
                 normals={k: None if v is None else np.asarray(v).tolist() for k, v in found.normals.items()},
@@ -120,9 +111,7 @@ def cached_discover(mesh: trimesh.Trimesh, walk_in: bool) -> Discovery:
                 affordances=[dict(action=a.action, posture=a.posture, phrases=list(a.phrases),
                                   contacts=[[c.body_part, c.object_part, c.kind] for c in a.contacts])
                              for a in found.affordances], parts=list(found.parts))
-    np.savez(tmp, meta=np.array(json.dumps(meta)), **{f"part_{i}": f for i, f in enumerate(found.parts.values())})
-    os.replace(tmp, path)
-    return found
+    return dict(meta=np.array(json.dumps(meta)), **{f"part_{i}": f for i, f in enumerate(found.parts.values())})
 
 
 def _from_arrays(z) -> Discovery:

@@ -20,10 +20,7 @@ Grid layout follows PROX: `values[i, j, k]` is the SDF at `origin + (i, j, k) * 
 
 from __future__ import annotations
 
-import hashlib
 import json
-import os
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -102,14 +99,14 @@ def cache_dir() -> Path:
 
 def solids_key(solids: list[Solid], **settings) -> str:
     """Content hash of solids (vertices quantised to 1e-6 m) and grid settings."""
-    h = hashlib.sha256(json.dumps({"v": SDF_VERSION, **settings}, sort_keys=True).encode())
+    parts = [json.dumps({"v": SDF_VERSION, **settings}, sort_keys=True)]
     for s in solids:
-        h.update(b"S" if s.signed else b"U")
+        parts.append(b"S" if s.signed else b"U")
         if s.method in ("winding", "flood"):
-            h.update(s.method.encode() + f"{AIR_HEIGHT},{AIR_CLEARANCE},{FLOOD_VOXELS}".encode())
-        h.update(np.round(np.asarray(s.mesh.vertices, np.float64) * 1e6).astype(np.int64).tobytes())
-        h.update(np.asarray(s.mesh.faces, np.int64).tobytes())
-    return h.hexdigest()
+            parts.append(f"{s.method}{AIR_HEIGHT},{AIR_CLEARANCE},{FLOOD_VOXELS}")
+        parts += [np.round(np.asarray(s.mesh.vertices, np.float64) * 1e6).astype(np.int64),
+                  np.asarray(s.mesh.faces, np.int64)]
+    return io.content_hash(*parts)
 
 
 def _o3d_scene(meshes):
@@ -316,18 +313,9 @@ def cached_grid(solids: list[Solid], voxel: float = DEFAULT_VOXEL, margin: float
                 max_voxels: int = MAX_VOXELS, use_cache: bool = True) -> tuple[VoxelGrid, bool]:
     """`compute_grid` through the disk cache; returns (grid, whether it came from the cache)."""
     key = solids_key(solids, voxel=voxel, margin=margin, max_voxels=max_voxels, coarse=COARSE, band=BAND)
-    path = cache_dir() / f"{key[:40]}.npz"
-    if use_cache and path.exists():
-        try:
-            with np.load(path) as z:
-                return VoxelGrid(z["values"], z["origin"], z["spacing"]), True
-        except (OSError, ValueError, KeyError):
-            pass  # a damaged cache file: rebuild it
-    grid = compute_grid(solids, voxel, margin, max_voxels)
-    if use_cache:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".tmp.npz")
-        os.close(fd)
-        np.savez(tmp, values=grid.values, origin=grid.origin, spacing=grid.spacing)
-        os.replace(tmp, path)
-    return grid, False
+    def compute() -> dict:
+        grid = compute_grid(solids, voxel, margin, max_voxels)
+        return dict(values=grid.values, origin=grid.origin, spacing=grid.spacing)
+
+    z, hit = io.cached_npz(cache_dir() / f"{key[:40]}.npz", compute, use_cache)
+    return VoxelGrid(z["values"], z["origin"], z["spacing"]), hit

@@ -13,10 +13,8 @@ variable `INTERACT_CACHE_DIR` overrides it (embeddings go in its `embeddings/` s
 
 from __future__ import annotations
 
-import hashlib
 import json
 import os
-import tempfile
 import threading
 from pathlib import Path
 
@@ -172,7 +170,7 @@ class TextEncoder:
 
     # -- cache -------------------------------------------------------------------------------
     def _key(self, text: str) -> str:
-        return hashlib.sha256(f"{self.model_id}\n{text}".encode("utf-8")).hexdigest()
+        return io.content_hash(f"{self.model_id}\n{text}")
 
     def _file(self, key: str) -> Path:
         return self.cache_path / key[:2] / f"{key}.f32"
@@ -185,18 +183,10 @@ class TextEncoder:
         return v if v.shape == (DIM,) else None
 
     def _write(self, key: str, vec: np.ndarray) -> None:
-        f = self._file(key)
         try:
-            f.parent.mkdir(parents=True, exist_ok=True)
-            fd, tmp = tempfile.mkstemp(dir=f.parent, prefix=".tmp-")
-            with os.fdopen(fd, "wb") as fh:
-                fh.write(np.ascontiguousarray(vec, dtype=np.float32).tobytes())
-            os.replace(tmp, f)
+            io.write_bytes(self._file(key), np.ascontiguousarray(vec, dtype=np.float32).tobytes())
         except OSError:
-            try:
-                os.unlink(tmp)
-            except (OSError, UnboundLocalError):
-                pass
+            pass
 
     # -- public ------------------------------------------------------------------------------
     def encode(self, texts: list[str] | str, cache: bool = True) -> np.ndarray:
