@@ -19,7 +19,7 @@ def atomic_folder(out: str | Path, overwrite: bool = False):
     (replacing an existing `out` only when `overwrite`); on any error nothing is left behind."""
     out = Path(out)
     if out.exists() and not overwrite:
-        raise InteractError(f"{out} already exists; pass --overwrite (overwrite=True) or choose another --out")
+        raise InteractError(f"{out} already exists; overwrite it or choose another folder", arg="overwrite")
     tmp = _temporary_beside(out)
     try:
         yield tmp
@@ -110,7 +110,7 @@ def check_writable(out: str | Path, overwrite: bool = False) -> None:
     `overwrite`, or its parent cannot be created or written)."""
     out = Path(out)
     if out.exists() and not overwrite:
-        raise InteractError(f"{out} already exists; pass --overwrite or choose another --out")
+        raise InteractError(f"{out} already exists; overwrite it or choose another folder", arg="overwrite")
     shutil.rmtree(_temporary_beside(out))
 
 
@@ -121,7 +121,7 @@ def _temporary_beside(out: Path) -> Path:
         return Path(tempfile.mkdtemp(prefix=f".{out.name}.tmp-", dir=out.parent))
     except OSError as exc:
         raise InteractError(f"cannot write {out}: {exc.strerror or exc} in {out.parent}; "
-                            "choose an --out in a folder you can write") from None
+                            "choose a folder you can write", arg="out") from None
 
 
 def jsonable(x):

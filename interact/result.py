@@ -146,10 +146,10 @@ def read_result(path, scene=None, body=None) -> ResultFolder:
     path = Path(path).expanduser()
     if not path.exists():
         raise InteractError(f"{path} does not exist: give an `interact optimise` output folder, or a result.npz "
-                            "with --scene")
+                            "and its scene")
     npz_path = path / "result.npz" if path.is_dir() else path
     if not npz_path.is_file():
-        raise InteractError(f"{path} has no result.npz: give a folder written by `interact optimise --out`")
+        raise InteractError(f"{path} has no result.npz: give a folder written by `interact optimise`")
     folder = npz_path.parent
     report = {}
     if (folder / "report.json").is_file():
@@ -169,12 +169,13 @@ def read_result(path, scene=None, body=None) -> ResultFolder:
         scene = info.get("source") if info.get("source") and Path(info["source"]).exists() else info.get("name")
         options = info.get("options") or {}          # how a mesh file was placed (up, scale, on_floor)
         if not scene:
-            raise InteractError(f"{npz_path} has no report.json naming its scene: pass --scene NAME")
+            raise InteractError(f"{npz_path} has no report.json naming its scene: give the scene", arg="scene")
     scene = scene if isinstance(scene, Scene) else Scene.load(scene, **options)
     made_with = (report.get("body") or {}).get("name")
     model = BodyModel.load(body)
     if body in (None, "default") and made_with and made_with != model.name:
-        raise InteractError(f"{npz_path} was made with body {made_with}, not the default body: pass --body FILE")
+        raise InteractError(f"{npz_path} was made with body {made_with}, not the default body: give that body's "
+                            "model file", arg="body")
 
     dims = model.param_dims()
     candidates = {k[len("candidates_"):]: np.asarray(v, np.float32) for k, v in arrays.items()
@@ -191,7 +192,7 @@ def read_result(path, scene=None, body=None) -> ResultFolder:
     n = sizes.pop()
     if "vertices" in arrays and arrays["vertices"].shape[0] != model.num_vertices:
         raise InteractError(f"{npz_path} has {arrays['vertices'].shape[0]} vertices but the body model has "
-                            f"{model.num_vertices}: pass --body with the model the result was made with")
+                            f"{model.num_vertices}: give the body model the result was made with", arg="body")
 
     def per_candidate(name, dtype):
         v = arrays.get(name)

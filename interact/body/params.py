@@ -55,7 +55,7 @@ def read_params(path: Path, model, index: int = 0) -> dict:
             raise InteractError(f"{path}: {name} is not numeric") from None
         if arr.ndim >= 2 and arr.shape[0] > 1 and arr.reshape(arr.shape[0], -1).shape[1] in (dims[name], 63, 69):
             if not 0 <= index < arr.shape[0]:
-                raise InteractError(f"{path}: --index {index} is out of range for {arr.shape[0]} rows")
+                raise InteractError(f"{path}: index {index} is out of range for {arr.shape[0]} rows", arg="index")
             arr = arr[index]
         params[name] = arr.reshape(1, -1)
     return params
@@ -66,11 +66,12 @@ def set_joint_rotation(model, params: dict, spec: str, degrees: bool = False) ->
     import numpy as np
 
     if "=" not in spec:
-        raise InteractError(f"--pose {spec!r}: write JOINT=X,Y,Z, e.g. left_shoulder=0,0,1.2")
+        raise InteractError(f"joint rotation {spec!r}: write JOINT=X,Y,Z, e.g. left_shoulder=0,0,1.2", arg="pose")
     name, values = (s.strip() for s in spec.split("=", 1))
-    aa = numbers(values, f"--pose {name}")
+    aa = numbers(values, f"joint rotation {name}")
     if aa.shape != (3,):
-        raise InteractError(f"--pose {name}: give three numbers (an axis-angle vector), got {len(aa)}")
+        raise InteractError(f"joint rotation {name}: give three numbers (an axis-angle vector), got {len(aa)}",
+                            arg="pose")
     if degrees:
         aa = np.radians(aa).astype(np.float32)
     names = list(model.joint_names)
@@ -78,14 +79,15 @@ def set_joint_rotation(model, params: dict, spec: str, degrees: bool = False) ->
         name = names[0]
     if name not in names:
         close = [n for n in names if name.split("_")[-1] in n][:6]
-        raise InteractError(f"--pose: unknown joint {name!r} for a {model.kind} model"
-                            + (f"; did you mean {', '.join(close)}?" if close else f"; joints are {', '.join(names)}"))
+        raise InteractError(f"joint rotation: unknown joint {name!r} for a {model.kind} model"
+                            + (f"; did you mean {', '.join(close)}?" if close else f"; joints are {', '.join(names)}"),
+                            arg="pose")
     joint, start = names.index(name), 0
     dims = model.param_dims()
     for pname, n in model.pose_layout:
         if start <= joint < start + n:
             if pname in ("left_hand_pose", "right_hand_pose") and dims[pname] != 3 * n:
-                raise InteractError("--pose on finger joints needs a model loaded with use_pca=False")
+                raise InteractError("a finger joint's rotation needs a model loaded with use_pca=False", arg="pose")
             current = params.get(pname)
             if current is None:
                 current = np.zeros((1, 3 * n), dtype=np.float32)
@@ -94,7 +96,7 @@ def set_joint_rotation(model, params: dict, spec: str, degrees: bool = False) ->
             params[pname] = current
             return
         start += n
-    raise InteractError(f"--pose: joint {name!r} has no pose parameter in a {model.kind} model")
+    raise InteractError(f"joint rotation: joint {name!r} has no pose parameter in a {model.kind} model", arg="pose")
 
 
 def place_on_floor(model, params: dict) -> dict:

@@ -39,6 +39,9 @@ def build_parser() -> argparse.ArgumentParser:
                 continue
             raise
         module.register(sub)
+    for command in set(sub.choices.values()):   # each command knows its options by argument name
+        command.set_defaults(_options={a.dest: max(a.option_strings, key=len) for a in command._actions
+                                       if a.option_strings and a.dest != "help"})
     return parser
 
 
@@ -51,7 +54,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return int(args.func(args) or 0)
     except InteractError as exc:
-        print(f"interact: error: {exc}", file=sys.stderr)
+        print(f"interact: error: {message(exc, args)}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("interact: interrupted", file=sys.stderr)
@@ -63,3 +66,9 @@ def main(argv: list[str] | None = None) -> int:
 
 if __name__ == "__main__":
     raise SystemExit(main())
+
+
+def message(exc: InteractError, args: argparse.Namespace) -> str:
+    """The error's line, with the command's option for the argument it is about (`--candidates`)."""
+    option = getattr(args, "_options", {}).get(exc.arg)
+    return f"{exc} ({option})" if option else str(exc)

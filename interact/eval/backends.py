@@ -113,8 +113,8 @@ def run_ray(samples: list[dict], workers: int, address: str | None, draw=None):
     try:
         import ray
     except ImportError:
-        raise InteractError("--backend ray needs the `ray` package: pip install 'interact[ray]' "
-                            "(or use --backend local)") from None
+        raise InteractError("backend ray needs the `ray` package: pip install 'interact[ray]' "
+                            "(or use backend local)", arg="backend") from None
     started = False
     if not ray.is_initialized():
         kwargs = dict(include_dashboard=False, log_to_driver=False, logging_level="ERROR")

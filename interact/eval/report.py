@@ -223,7 +223,7 @@ def _markdown(summary: dict, prompts: list[dict], records: list[dict], grid: boo
     if len(summary["code_versions"]) > 1:
         lines.append(f"- **warning**: the samples come from {len(summary['code_versions'])} code versions "
                      f"({', '.join(summary['code_versions'])}): a resumed run reused results made by other code; "
-                     "run into a fresh --out for a clean comparison")
+                     "run into a fresh folder for a clean comparison")
     if run.get("backend"):
         lines.append(f"- last run: backend {run.get('backend')}, {run.get('workers')} worker(s), "
                      f"{run.get('ran', run.get('to_run', 0))} samples run in {run.get('wall_s', 0):.1f} s wall, "

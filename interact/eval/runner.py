@@ -78,8 +78,8 @@ def evaluate(suite, out, workers: int | None = None, backend: str = "local", add
     try:
         sdir.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
-        raise InteractError(f"cannot write {out}: {exc.strerror or exc}; choose an --out in a folder you can "
-                            "write") from None
+        raise InteractError(f"cannot write {out}: {exc.strerror or exc}; choose a folder you can write",
+                            arg="out") from None
     clean_partials(sdir)
     done = finished_records(out, samples, retry_failed, match_key=run)   # a report-only run reports what is there
     todo = [s for s in samples if s.id not in done]

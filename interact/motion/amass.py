@@ -53,7 +53,7 @@ def read_npz(path) -> dict:
     """Load a motion.npz (ours or AMASS's): smplx-style per-frame parameters and the frame rate."""
     path = Path(path)
     if not path.exists():
-        raise InteractError(f"{path} does not exist; write one with `interact animate --out DIR`")
+        raise InteractError(f"{path} does not exist; write one with `interact animate`")
     z = np.load(path, allow_pickle=False)
     if "transl" in z.files:
         out = {k: z[k] for k in SMPLX_KEYS if k in z.files}

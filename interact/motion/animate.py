@@ -122,9 +122,9 @@ def animate(text: str, scene, body=None, seconds: float | None = None, fps: int 
     timings = {}
     t_start = time.perf_counter()
     if fps < 1 or fps > 240:
-        raise InteractError(f"--fps must be between 1 and 240, got {fps}")
+        raise InteractError(f"fps must be between 1 and 240, got {fps}", arg="fps")
     if seconds is not None and not (0.5 <= seconds <= 120):
-        raise InteractError(f"--seconds must be between 0.5 and 120, got {seconds}")
+        raise InteractError(f"seconds must be between 0.5 and 120, got {seconds}", arg="seconds")
     scene = scene if isinstance(scene, Scene) else Scene.load(scene)
     body = BodyModel.load(body)
     steps = split_steps(text, scene)

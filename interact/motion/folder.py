@@ -112,7 +112,7 @@ def read_motion(path, scene=None, body=None) -> MotionFolder:
     path = Path(path).expanduser()
     npz = path / "motion.npz" if path.is_dir() else path
     if not npz.is_file():
-        raise InteractError(f"{path} has no motion.npz: give a folder written by `interact animate --out`")
+        raise InteractError(f"{path} has no motion.npz: give a folder written by `interact animate`")
     report = {}
     if (npz.parent / "report.json").is_file():
         try:
@@ -122,7 +122,7 @@ def read_motion(path, scene=None, body=None) -> MotionFolder:
     if scene is None:
         scene = (report.get("scene") or {}).get("name")
         if not scene:
-            raise InteractError(f"{npz} has no report.json naming its scene: pass --scene NAME")
+            raise InteractError(f"{npz} has no report.json naming its scene: give the scene", arg="scene")
     scene = scene if isinstance(scene, Scene) else Scene.load(scene)
     data = read_npz(npz)
     model = BodyModel.load(body)

@@ -241,7 +241,7 @@ def circle(fm: FloorMap, start, heading: float, clockwise: bool, radius: float |
             if fm.is_free(line).all():
                 return pts
     raise InteractError("no free floor for a circle of radius 1-3 m around the body; use a larger scene "
-                        "(e.g. --scene empty_room)")
+                        "(e.g. empty_room)", arg="scene")
 
 
 def line(fm: FloorMap, start, heading: float, distance: float | None) -> np.ndarray:

@@ -85,8 +85,8 @@ def find_verbs(text: str) -> list[tuple[int, int, str]]:
 def split_steps(text: str, scene=None) -> list[Step]:
     """Cut a motion sentence into `Step`s (see the module docstring)."""
     if not isinstance(text, str) or not text.strip():
-        raise InteractError("the motion text is empty; say what the body does, e.g. --text 'walks to the bench "
-                            "and sits down'")
+        raise InteractError("the motion text is empty; say what the body does, e.g. 'walks to the bench "
+                            "and sits down'", arg="text")
     clean = re.sub(r"\s+", " ", text.lower().strip()).rstrip(".!")
     pieces = [p for p in SEPARATORS.split(clean) if p and p.strip()]
     groups: list[str] = []

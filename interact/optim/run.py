@@ -113,26 +113,26 @@ def optimise(text: str, scene, body=None, config: OptimConfig | str | None = Non
     timings = {}
     t_start = time.perf_counter()
     if not isinstance(text, str) or not text.strip():
-        raise InteractError("the prompt is empty; say what the body should do, e.g. --text 'sitting on the bench'")
+        raise InteractError("the prompt is empty; say what the body should do, e.g. 'sitting on the bench'", arg="text")
     cfg = config if isinstance(config, OptimConfig) else OptimConfig.load(config)
     if seed is not None:
         cfg.seed = seed
     if candidates is not None:
         if candidates < 1:
-            raise InteractError("--candidates must be at least 1")
+            raise InteractError("candidates must be at least 1", arg="candidates")
         cfg.candidates = candidates
     if top_k is not None:
         if top_k < 1:
-            raise InteractError("--top-k must be at least 1")
+            raise InteractError("top_k must be at least 1", arg="top_k")
         cfg.top_k = top_k
     if iters is not None and iters < 1:
-        raise InteractError(f"--iters must be at least 1 (got {iters})")
+        raise InteractError(f"iters must be at least 1 (got {iters})", arg="iters")
     if iters is not None:  # scale every stage to this total
         total = sum(s.iters for s in cfg.stages)
         for s in cfg.stages:
             s.iters = max(1, round(s.iters * iters / total))
     if device.startswith("cuda") and not torch.cuda.is_available():
-        raise InteractError("--device cuda asked but no CUDA device is available; use --device cpu")
+        raise InteractError("device cuda asked but no CUDA device is available; use device cpu", arg="device")
     t0 = time.perf_counter()
     scene = scene if isinstance(scene, Scene) else Scene.load(scene)
     timings["scene"] = time.perf_counter() - t0

@@ -316,11 +316,11 @@ def placement(raw, mesh: trimesh.Trimesh, main: Path | None, name: str, path) ->
     if up is None or str(up) == "auto":
         up, why = guess_up(main)
         if up != "z":
-            notes.append(f"{name}: read as {up.upper()}-up ({why}); turned to +Z up (give --up z / `up: z` if it "
+            notes.append(f"{name}: read as {up.upper()}-up ({why}); turned to +Z up (give `up: z` if it "
                          "now lies on its side)")
     if str(up).lower() not in UP_AXES:
         raise InteractError(f"{where(path, raw, 'up')}: up axis {up!r} is not one of {', '.join(UP_AXES)} or auto "
-                            "(--up / `up:`)")
+                            "(`up:`)", arg="up")
     R = up_rotation(str(up))
     m = mesh.copy()
     m.apply_transform(R)
@@ -329,7 +329,7 @@ def placement(raw, mesh: trimesh.Trimesh, main: Path | None, name: str, path) ->
         scale, unit = guess_scale(m)
         if unit != "m":
             notes.append(f"{name}: {m.extents[2]:.0f} units tall, read as {unit}: scaled by {scale:g} to metres "
-                         "(give --scale 1 / `scale: 1` to keep its units)")
+                         "(give `scale: 1` to keep its units)")
     try:
         scale = float(scale)
     except (TypeError, ValueError):

@@ -17,7 +17,7 @@ from interact.scene.spec import LDict, read_yaml, where
 
 from interact import SCENES_DIR  # noqa: E402  (scenes/ at the repository top, shipped in the wheel)
 SCENE_KEYS = {"name", "floor", "objects", "sdf", "description"}
-PLACEMENT_KEYS = ("up", "scale", "on_floor")   # mesh-file options (`--up`, `--scale`, `--on-floor`)
+PLACEMENT_KEYS = ("up", "scale", "on_floor")   # how a mesh file is placed
 
 
 @dataclass
@@ -48,8 +48,8 @@ def load_parts(name_or_path, up=None, scale=None, on_floor=None) -> SceneParts:
         if suffix in MESH_SUFFIXES:
             return mesh_parts(path, **options)
         if options:
-            raise InteractError(f"scene {path}: --up/--scale/--on-floor place a mesh file; in a YAML spec set "
-                                "`up:`, `scale:`, `on_floor:` on the mesh object (see scenes/FORMAT.md)")
+            raise InteractError(f"scene {path}: up, scale and on_floor place a mesh file; in a YAML spec set "
+                                "`up:`, `scale:`, `on_floor:` on the mesh object (see scenes/FORMAT.md)", arg="up")
         if suffix in (".yaml", ".yml"):
             return spec_parts(read_yaml(path), path)
         if suffix == ".json" or path.name.endswith("_sdf.npy"):
@@ -61,7 +61,7 @@ def load_parts(name_or_path, up=None, scale=None, on_floor=None) -> SceneParts:
                             f"({', '.join(MESH_SUFFIXES)}) or a PROX NAME.json / NAME_sdf.npy")
     if text in builtin_names():
         if options:
-            raise InteractError(f"scene {text}: --up/--scale/--on-floor place a mesh file, not a built-in scene")
+            raise InteractError(f"scene {text}: up, scale and on_floor place a mesh file, not a built-in scene", arg="up")
         return spec_parts(read_yaml(SCENES_DIR / f"{text}.yaml"), SCENES_DIR / f"{text}.yaml")
     raise InteractError(f"unknown scene {text!r}: no such file and not a built-in scene "
                         f"(built-ins: {', '.join(builtin_names())})")

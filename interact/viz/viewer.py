@@ -66,8 +66,8 @@ class Viewer:
         self.width, self.height = int(width), int(height)
         self.current = data.best if candidate is None else candidate
         if not 0 <= self.current < data.count:
-            raise InteractError(f"--candidate {candidate} is out of range: this result has {data.count} "
-                                f"candidates (0..{data.count - 1})")
+            raise InteractError(f"candidate {candidate} is out of range: this result has {data.count} "
+                                f"candidates (0..{data.count - 1})", arg="candidate")
         self.out = out
         self.show_contacts = self.show_penetration = self.show_skeleton = self.show_parts = False
         self.vis = None
@@ -121,7 +121,7 @@ class Viewer:
             gap = float(np.abs(best_v - data.vertices).max())
             if gap > 1e-4:
                 self._say(f"warning: the re-posed best body differs from the saved vertices by {1000 * gap:.1f} mm; "
-                          "was the result made with another body model (--body)?")
+                          "was the result made with another body model?")
         self._hidden_walls = []
         self._view_dir = self._choose_view(verts, joints)
         lo = np.minimum(data.scene.bounds[0], best_v.min(0)) - 1.0
@@ -492,8 +492,8 @@ def script_keys(keys: str) -> list[str]:
     script = [k.lower() for k in keys if not k.isspace() and k != ","]
     unknown = sorted(set(script) - {k for k, _ in KEYS + MOTION_KEYS})
     if unknown:
-        raise InteractError(f"--keys has unknown key(s) {', '.join(map(repr, unknown))}: use "
-                            f"{''.join(k for k, _ in KEYS)} (see interact view --help)")
+        raise InteractError(f"keys: unknown key(s) {', '.join(map(repr, unknown))}: use "
+                            f"{''.join(k for k, _ in KEYS)}", arg="keys")
     return script
 
 
@@ -506,5 +506,5 @@ def check_display(keys: str = "", screenshot_after: float | None = None) -> None
         return
     if screenshot_after is None and "q" not in keys.lower():
         raise InteractError("no display to open a window on: set DISPLAY (none? run `Xvfb :99 -screen 0 "
-                            "1280x1024x24 +extension GLX &` and DISPLAY=:99), or pass --screenshot-after SECONDS "
-                            "for a picture without a window")
+                            "1280x1024x24 +extension GLX &` and DISPLAY=:99), or give screenshot_after (seconds) "
+                            "for a picture without a window", arg="screenshot_after")

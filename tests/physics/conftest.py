@@ -68,3 +68,12 @@ def standing(model, lean_deg: float = 0.0) -> dict:
     """Standing on the floor, the whole body leaning forward by `lean_deg` (a rigid tilt)."""
     return place(model, "standing", "soles", 0.001, turn=Rotation.from_euler("x", lean_deg, degrees=True),
                  lowest_of_body=True)
+
+
+RELATIONS = [{"body_part": "buttocks", "object_part": "bench.seat", "kind": "on", "distance": 0.002, "holds": True}]
+
+
+def seated_and_above(model) -> dict:
+    """Two candidates: 0 seated on the bench, 1 the same pose 20 cm above the seat."""
+    a, b = seated(model), seated(model, lift=0.20)
+    return {k: np.concatenate([a[k], b[k]]) for k in a}

@@ -517,7 +517,7 @@ def parse(prompt: str, scene=None, encoder=None) -> Intent:
     """Parse `prompt` against `scene` (an object with `.affordances`, `.part_names()` and
     `.objects`, or a built-in scene name; None means a bare floor) into an `Intent`."""
     if not isinstance(prompt, str) or not prompt.strip():
-        raise InteractError("the prompt is empty: pass a sentence such as --text 'sitting on the bench'")
+        raise InteractError("the prompt is empty: pass a sentence such as 'sitting on the bench'", arg="text")
     if isinstance(scene, str):
         from interact.scene import Scene
 

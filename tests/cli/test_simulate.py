@@ -1,4 +1,4 @@
-"""`interact simulate` on a result folder, `--physics` re-ranking, and bad input."""
+"""`interact simulate` on a result folder, and bad input."""
 
 import json
 
@@ -7,26 +7,15 @@ import pytest
 from PIL import Image
 
 from interact.cli import main
-from interact.optim.config import OptimConfig
-from interact.optim.run import Result
-from interact.physics.stability import rerank, stability_metrics
 from interact.result import read_result
-from tests.physics.conftest import seated, vertices_of
-
-RELATIONS = [{"body_part": "buttocks", "object_part": "bench.seat", "kind": "on", "distance": 0.002, "holds": True}]
-
-
-def _candidates(body):
-    """Candidate 0 seated on the bench, candidate 1 the same pose 20 cm above the seat."""
-    a, b = seated(body), seated(body, lift=0.20)
-    return {k: np.concatenate([a[k], b[k]]) for k in a}
+from tests.physics.conftest import RELATIONS, seated, seated_and_above, vertices_of
 
 
 @pytest.fixture(scope="module")
 def folder(body, tmp_path_factory):
     """A result folder as `interact optimise` writes it, made by hand (no optimiser)."""
     d = tmp_path_factory.mktemp("result")
-    cands = _candidates(body)
+    cands = seated_and_above(body)
     best = {k: v[:1] for k, v in cands.items()}
     np.savez(d / "result.npz", **best, **{f"candidates_{k}": v for k, v in cands.items()},
              vertices=vertices_of(body, best), faces=body.faces, top_k=np.array([0, 1]))
@@ -74,27 +63,3 @@ def test_nan_parameters_are_one_clear_line(body, tmp_path, capsys):
     assert main(["simulate", str(tmp_path / "result.npz"), "--scene", "bench"]) == 2
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and "NaN" in err
-
-
-def test_rerank_puts_the_candidate_that_stays_put_first(body, scenes):
-    """Candidate 0 (in the air) ranks first by the optimiser; candidate 1 (seated) stays put and
-    takes its place; candidate 2, with fewer verified checks, is never simulated."""
-    two = _candidates(body)
-    cands = {k: np.concatenate([v, v[:1]]) for k, v in two.items()}
-    rows = [{"candidate": 0, "checks_passed": 3, "total": 1.0, "relations": RELATIONS},
-            {"candidate": 1, "checks_passed": 3, "total": 2.0, "relations": RELATIONS},
-            {"candidate": 2, "checks_passed": 2, "total": 0.5, "relations": RELATIONS}]
-    # candidates 0 and 1 swapped so the optimiser's best is the one in the air
-    cands = {k: v[[1, 0, 2]] for k, v in cands.items()}
-    best = {k: v[:1] for k, v in cands.items()}
-    result = Result(prompt="sitting on the bench", intent=None, scene=scenes["bench"], body=body, params=best,
-                    vertices=vertices_of(body, best), joints=np.zeros((52, 3)), candidates=cands, rows=rows,
-                    top_k=[0, 1], stages=[], timings={}, config=OptimConfig())
-    info = rerank(result)
-    assert info["before"] == 0 and info["after"] == 1 and info["changed"] and info["stable"]
-    assert [t["candidate"] for t in info["tried"]] == [0, 1]
-    assert [r["candidate"] for r in result.rows] == [1, 0, 2] and result.top_k[0] == 1
-    assert np.abs(result.vertices - vertices_of(body, {k: v[1:2] for k, v in cands.items()})).max() < 1e-5
-    assert isinstance(result.caption, str) and result.caption
-    agg = stability_metrics([info["simulation"].report, None])
-    assert agg["samples"] == 1 and agg["physical_stability"] == 1.0
