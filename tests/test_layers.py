@@ -12,8 +12,8 @@ import interact
 
 ROOT = Path(interact.__file__).resolve().parent
 # lowest first; a part may import the parts before it, never one after it
-LAYERS = ["errors", "tolerances", "io", "body", "scene", "text", "measure", "result", "optim", "physics", "motion",
-          "eval", "viz", "cli"]
+LAYERS = ["errors", "tolerances", "io", "body", "scene", "text", "measure", "checks", "result", "optim", "physics",
+          "motion", "eval", "viz", "cli"]
 TEXT_LAYERS = ["encoder", "pose", "language"]     # inside `text`: the encoder, pose meaning, then language
 TOP = {"__init__", "__main__"}   # the package's own entry points
 

@@ -6,149 +6,24 @@
     run_checks([{"check": "feet_on", "part": "floor.surface", "within": 0.03}], result)
     # -> [{"check": "feet_on", "passed": True, "value": 0.004, "detail": "..."}]
 
-The vocabulary (fields, defaults, units) is documented in `configs/suites/README.md`; `CHECKS`
-maps each name to its function and `validate_checks` rejects unknown names and bad fields with an
-`InteractError` naming the check. Distances are metres, angles degrees, world frame +Z up.
-A `result` needs `vertices (V,3)`, `joints (J,3)`, `body` (`.joint_names`, `.parts`) and `scene`
+The vocabulary (fields, types) is `interact.checks.POSE`, documented with defaults and units in
+`configs/suites/README.md`; `CHECKS` maps each name to its function and `validate_checks` rejects
+unknown names and bad fields with an `InteractError` naming the check. Distances are metres,
+angles degrees, world frame +Z up. A `result` needs `vertices (V,3)`, `joints (J,3)`, `body` (`.joint_names`, `.parts`) and `scene`
 (`.sdf`, `.part_sdf`, `.part_mesh`, `.part_names()`, `.floor_height`); `rows[0]` is not needed.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-
 import numpy as np
 
-from interact import measure
-from interact import tolerances
+from interact import checks as vocabulary
+from interact import measure, tolerances
 from interact.body.facing import torso_axes
 from interact.body.self_contact import surface, surface_gap
+from interact.checks import POSE as SPECS
+from interact.checks import angle_points, listed
 from interact.errors import InteractError
-
-# angle triplets (a, joint, c): the angle at `joint` between the segments to a and to c
-ANGLE_POINTS = {
-    "knee": ("{s}_hip", "{s}_knee", "{s}_ankle"),
-    "elbow": ("{s}_shoulder", "{s}_elbow", "{s}_wrist"),
-    "hip": ("neck", "{s}_hip", "{s}_knee"),          # trunk-thigh: ~180 standing, ~90 sitting
-    "shoulder": ("{s}_hip", "{s}_shoulder", "{s}_elbow"),   # ~0 arm down, 90 out, 180 raised
-    "ankle": ("{s}_knee", "{s}_ankle", "{s}_foot"),
-}
-
-_COMMON = {"check", "note"}
-
-
-@dataclass
-class _Spec:
-    required: dict            # field -> type(s)
-    optional: dict = field(default_factory=dict)
-
-
-def _num(x) -> bool:
-    return isinstance(x, (int, float)) and not isinstance(x, bool)
-
-
-def _names(x) -> bool:
-    return isinstance(x, str) or (isinstance(x, list) and x and all(isinstance(v, str) for v in x))
-
-
-_TYPES = {"num": (_num, "a number"), "names": (_names, "a name or a list of names"),
-          "str": (lambda x: isinstance(x, str), "a string"), "bool": (lambda x: isinstance(x, bool), "true or false")}
-
-SPECS = {
-    "relation": _Spec({"body_part": "names", "object_part": "str"}, {"within": "num", "any": "bool"}),
-    "near": _Spec({"joints": "names", "part": "str"}, {"within": "num", "any": "bool"}),
-    "pelvis_above": _Spec({"part": "str"}, {"joint": "str", "within_footprint": "bool", "margin": "num",
-                                             "max_height": "num"}),
-    "joint_angle": _Spec({"joint": "names"}, {"min": "num", "max": "num", "any": "bool", "points": "names"}),
-    "height": _Spec({"joint": "names"}, {"above_joint": "str", "below_joint": "str", "by": "num", "min": "num",
-                                         "max": "num", "any": "bool"}),
-    "distance": _Spec({"joints": "names"}, {"min": "num", "max": "num"}),
-    "torso": _Spec({"orientation": "str"}, {"tolerance": "num", "facing": "str"}),
-    "non_collision": _Spec({}, {"min": "num"}),
-    "penetration": _Spec({}, {"max": "num"}),
-    "not_floating": _Spec({}, {"tolerance": "num"}),
-    "feet_on": _Spec({"part": "str"}, {"within": "num", "any": "bool"}),
-    "self_contact": _Spec({"body_part": "names", "surface": "str"}, {"within": "num", "apart": "bool", "any": "bool"}),
-}
-
-
-# ---------------------------------------------------------------------------------------------
-# validation
-
-def validate_checks(checks, body=None, scene=None) -> None:
-    """Raise `InteractError` naming the first bad check: unknown name, missing or unknown field, a
-    wrong type, or (given `body` / `scene`) a joint, body part or scene part that does not exist."""
-    if not isinstance(checks, list):
-        raise InteractError(f"checks must be a list of mappings, got {type(checks).__name__}")
-    for k, c in enumerate(checks):
-        _validate(c, k, body, scene)
-
-
-def _validate(c, k, body, scene) -> None:
-    if not isinstance(c, dict) or "check" not in c:
-        raise InteractError(f"check #{k}: each check is a mapping with a `check:` name, got {c!r}")
-    name = c["check"]
-    if name not in SPECS:
-        raise InteractError(f"check #{k}: unknown check {name!r} (known: {', '.join(sorted(SPECS))})")
-    spec = SPECS[name]
-    where = f"check #{k} ({name})"
-    missing = [f for f in spec.required if f not in c]
-    if missing:
-        raise InteractError(f"{where}: missing field(s) {', '.join(missing)}")
-    allowed = set(spec.required) | set(spec.optional) | _COMMON
-    bad = sorted(set(c) - allowed)
-    if bad:
-        raise InteractError(f"{where}: unknown field(s) {', '.join(bad)} "
-                            f"(allowed: {', '.join(sorted(allowed - _COMMON))})")
-    for f, t in (spec.required | spec.optional).items():
-        if f in c and not _TYPES[t][0](c[f]):
-            raise InteractError(f"{where}: `{f}` must be {_TYPES[t][1]}, got {c[f]!r}")
-    if name == "torso":
-        if c["orientation"] not in ("horizontal", "vertical"):
-            raise InteractError(f"{where}: `orientation` must be horizontal or vertical, got {c['orientation']!r}")
-        if c.get("facing", "up") not in ("up", "down"):
-            raise InteractError(f"{where}: `facing` must be up or down, got {c['facing']!r}")
-    if name == "joint_angle":
-        if "points" in c and (not isinstance(c["points"], list) or len(c["points"]) != 3):
-            raise InteractError(f"{where}: `points` must list three joints [a, joint, c]")
-        if "points" not in c:
-            for j in _listed(c["joint"]):
-                if _angle_points(j) is None:
-                    raise InteractError(f"{where}: no angle is defined at {j!r}; use one of "
-                                        f"{', '.join(f'left_/right_{t}' for t in ANGLE_POINTS)} or give `points`")
-    if name == "height" and not any(f in c for f in ("above_joint", "below_joint", "min", "max")):
-        raise InteractError(f"{where}: give above_joint, below_joint, min or max")
-    if name == "distance" and len(_listed(c["joints"])) != 2:
-        raise InteractError(f"{where}: `joints` must name two joints")
-    if body is not None:
-        joints = set(body.joint_names)
-        for f in ("joint", "joints", "above_joint", "below_joint", "points"):
-            if f in c:
-                for j in _listed(c[f]):
-                    if j not in joints:
-                        raise InteractError(f"{where}: unknown joint {j!r} for body {getattr(body, 'name', '')}")
-        if "body_part" in c:
-            for p in _listed(c["body_part"]):
-                if p not in body.parts:
-                    raise InteractError(f"{where}: unknown body part {p!r} (see interact/body/parts_vocab.py)")
-    if scene is not None:
-        parts = set(scene.part_names())
-        for f in ("object_part", "part"):
-            if f in c and c[f] not in parts:
-                raise InteractError(f"{where}: scene {scene.name} has no part {c[f]!r} "
-                                    f"(parts: {', '.join(sorted(parts))})")
-
-
-def _listed(x) -> list[str]:
-    return [x] if isinstance(x, str) else list(x)
-
-
-def _angle_points(joint: str):
-    for s in ("left", "right"):
-        if joint.startswith(s + "_") and joint[len(s) + 1:] in ANGLE_POINTS:
-            return tuple(p.format(s=s) for p in ANGLE_POINTS[joint[len(s) + 1:]])
-    return None
-
 
 # ---------------------------------------------------------------------------------------------
 # helpers
@@ -208,7 +83,7 @@ def _combine(vals: dict, any_: bool, ok) -> tuple[bool, str]:
 
 def check_relation(c, x: _Ctx) -> dict:
     tol = c.get("within", tolerances.CONTACT)
-    d = {p: x.part_distance(p, c["object_part"]) for p in _listed(c["body_part"])}
+    d = {p: x.part_distance(p, c["object_part"]) for p in listed(c["body_part"])}
     any_ = c.get("any", False)
     passed, text = _combine(d, any_, lambda v: v <= tol)
     value = min(d.values()) if any_ else max(d.values())
@@ -218,7 +93,7 @@ def check_relation(c, x: _Ctx) -> dict:
 
 def check_near(c, x: _Ctx) -> dict:
     tol = c.get("within", tolerances.NEAR)
-    names = _listed(c["joints"])
+    names = listed(c["joints"])
     sdf = np.asarray(x.r.scene.part_sdf(c["part"], np.stack([x.joint(j) for j in names])), np.float64)
     d = {j: max(float(v), 0.0) for j, v in zip(names, sdf)}
     any_ = c.get("any", False)
@@ -274,8 +149,8 @@ def _angle(a, b, c) -> float:
 def check_joint_angle(c, x: _Ctx) -> dict:
     lo, hi = c.get("min"), c.get("max")
     vals = {}
-    for j in _listed(c["joint"]):
-        a, b, d = c["points"] if "points" in c else _angle_points(j)
+    for j in listed(c["joint"]):
+        a, b, d = c["points"] if "points" in c else angle_points(j)
         vals[j] = _angle(x.joint(a), x.joint(b), x.joint(d))
     any_ = c.get("any", False)
     passed, _ = _combine(vals, any_, lambda v: _in_range(v, lo, hi))
@@ -288,7 +163,7 @@ def check_joint_angle(c, x: _Ctx) -> dict:
 def check_height(c, x: _Ctx) -> dict:
     by = c.get("by", 0.0)
     vals, problems = {}, []
-    for j in _listed(c["joint"]):
+    for j in listed(c["joint"]):
         z = float(x.joint(j)[2])
         bad = []
         if "above_joint" in c:
@@ -314,7 +189,7 @@ def check_height(c, x: _Ctx) -> dict:
 
 
 def check_distance(c, x: _Ctx) -> dict:
-    a, b = _listed(c["joints"])
+    a, b = listed(c["joints"])
     d = float(np.linalg.norm(x.joint(a) - x.joint(b)))
     lo, hi = c.get("min"), c.get("max")
     return _result("distance", _in_range(d, lo, hi), d, f"{a}-{b} {d:.3f} m (want {_range_text(lo, hi, ' m')})")
@@ -392,7 +267,7 @@ def check_self_contact(c, x: _Ctx) -> dict:
     tol = c.get("within", tolerances.APART if apart else tolerances.CONTACT)
     try:
         b = surface(x.r.body, c["surface"])
-        d = {p: float(surface_gap(x.V, surface(x.r.body, p), b)) for p in _listed(c["body_part"])}
+        d = {p: float(surface_gap(x.V, surface(x.r.body, p), b)) for p in listed(c["body_part"])}
     except KeyError as exc:
         raise InteractError(f"self_contact check: the body has no surface {exc.args[0]!r} "
                             f"(a body part, forehead, eyes, mouth, chin, crown, left_ear, left_hip, ...)") from None
@@ -410,6 +285,11 @@ CHECKS = {
     "non_collision": check_non_collision, "penetration": check_penetration, "not_floating": check_not_floating,
     "feet_on": check_feet_on,
 }
+
+
+def validate_checks(checks, body=None, scene=None) -> None:
+    """`interact.checks.validate_checks` for a pose suite."""
+    vocabulary.validate_checks(checks, body, scene, kind="pose")
 
 
 def run_checks(checks: list[dict], result) -> list[dict]:

@@ -241,14 +241,10 @@ def _read(path: Path) -> tuple[dict, str]:
 
 
 def _validate_checks(checks: list, where: str, scene=None, kind: str = "pose") -> None:
-    from interact.eval.checks import validate_checks
-    from interact.motion.checks import validate_motion_checks
+    from interact.checks import validate_checks
 
     try:
-        if kind == "motion":
-            validate_motion_checks(checks)
-        else:
-            validate_checks(checks, scene=scene)
+        validate_checks(checks, scene=scene, kind=kind)
     except InteractError as exc:
         raise InteractError(f"{where}: {exc}") from None
 

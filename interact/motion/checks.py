@@ -11,39 +11,22 @@ Each check looks at the frames (joints, vertices, the scene), never at an object
                                                              `tolerances.CONTACT`, as in a pose suite)
     {check: rises, min: 0.5}                                 the pelvis ends this much higher than it starts
 
-Each returns {check, passed, value, detail}.
+Each returns {check, passed, value, detail}. The vocabulary (fields, types) is
+`interact.checks.MOTION`, validated as a pose suite's is.
 """
 
 from __future__ import annotations
 
 from interact import tolerances
+from interact.checks import MOTION as SPECS
+from interact.checks import validate_checks
 from interact.errors import InteractError
 from interact.motion import metrics
 
-SPECS = {
-    "steps_hold": {},
-    "metric": {"metric": str, "min": float, "max": float},
-    "path": {"shape": str, "clockwise": bool, "radius": list, "step": int},
-    "hand_peaks": {"hands": list, "count": int},
-    "lying": {"at": str},
-    "relation": {"body_part": str, "object_part": str, "within": float, "at": str},
-    "rises": {"min": float},
-}
-REQUIRED = {"metric": ("metric",), "path": ("shape",), "hand_peaks": ("count",), "lying": ("at",),
-            "relation": ("body_part", "object_part")}
 
-
-def validate_motion_checks(checks: list) -> None:
-    for i, c in enumerate(checks):
-        if not isinstance(c, dict) or c.get("check") not in SPECS:
-            raise InteractError(f"motion check {i}: unknown check {c.get('check') if isinstance(c, dict) else c!r}; "
-                                f"use one of {', '.join(SPECS)}")
-        bad = sorted(set(c) - set(SPECS[c["check"]]) - {"check", "note"})
-        if bad:
-            raise InteractError(f"motion check {i} ({c['check']}): unknown field(s) {', '.join(bad)}")
-        missing = [k for k in REQUIRED.get(c["check"], ()) if k not in c]
-        if missing:
-            raise InteractError(f"motion check {i} ({c['check']}): needs {', '.join(missing)}")
+def validate_motion_checks(checks: list, body=None, scene=None) -> None:
+    """`interact.checks.validate_checks` for a motion suite."""
+    validate_checks(checks, body, scene, kind="motion")
 
 
 def run_motion_checks(checks: list, motion) -> list[dict]:

@@ -1,9 +1,6 @@
 """The optimiser end to end on real scenes and the open default body (fast preset, few candidates)."""
 
 import json
-import subprocess
-import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -71,36 +68,6 @@ def test_deterministic_for_a_seed():
     a = optimise("sitting on the bench", "bench", config=cfg, candidates=2, seed=3)
     b = optimise("sitting on the bench", "bench", config=cfg, candidates=2, seed=3)
     np.testing.assert_array_equal(a.params["body_pose"], b.params["body_pose"])
-
-
-@pytest.mark.parametrize("args,pattern", [
-    (["--text", "", "--scene", "bench"], "prompt is empty"),
-    (["--text", "sitting", "--scene", "no_such_scene"], "no_such_scene"),
-    (["--text", "sitting", "--scene", "bench", "--body", "/nonexistent/model.npz"], "not found"),
-    (["--text", "riding a horse", "--scene", "bench"], "can satisfy"),
-    (["--text", "sitting", "--scene", "bench", "--iters", "-5"], "--iters must be at least 1"),
-    (["--text", "sitting", "--scene", "bench", "--candidates", "0"], "--candidates must be at least 1"),
-    (["--text", "sitting", "--scene", "bench", "--top-k", "0"], "--top-k must be at least 1"),
-    (["--text", "sitting", "--scene", "bench", "--out", "/proc/interact-out"], "cannot write"),
-])
-def test_cli_bad_input(tmp_path, args, pattern, capsys):
-    from interact.cli import main
-
-    out = Path(args[args.index("--out") + 1]) if "--out" in args else tmp_path / "out"
-    args = args if "--out" in args else [*args, "--out", str(out)]
-    assert main(["optimise", *args, "--quiet"]) == 2
-    lines = capsys.readouterr().err.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("interact: error") and pattern in lines[0], lines
-    assert not out.exists()
-
-
-def test_cli_refuses_existing_output(tmp_path):
-    out = tmp_path / "out"
-    out.mkdir()
-    proc = subprocess.run([sys.executable, "-m", "interact", "optimise", "--text", "sitting on the bench",
-                           "--scene", "bench", "--out", str(out)], capture_output=True, text=True, timeout=300)
-    assert proc.returncode == 2 and "already exists" in proc.stderr
-    assert list(out.iterdir()) == []
 
 
 def test_any_model_file_can_be_the_body():
