@@ -124,6 +124,58 @@ def _temporary_beside(out: Path) -> Path:
                             "choose a folder you can write", arg="out") from None
 
 
+class LDict(dict):
+    """A mapping from a YAML file that remembers its line (1-based) and each key's line."""
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.line, self.key_lines = 0, {}
+
+
+class LList(list):
+    """A list from a YAML file that remembers its line (1-based)."""
+    line: int = 0
+
+
+def read_yaml(path: str | Path, what: str = ""):
+    """The YAML file `path` as plain values in LDict / LList (None when empty). A syntax error is
+    one line naming `what` (e.g. "suite"), the file and the line."""
+    import yaml
+
+    path = Path(path)
+    label = f"{what} {path}" if what else str(path)
+    try:
+        node = yaml.compose(path.read_text(), Loader=yaml.SafeLoader)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None) or getattr(exc, "context_mark", None)
+        line = f" line {mark.line + 1}" if mark is not None else ""
+        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
+        raise InteractError(f"{label}{line}: malformed YAML ({problem}); fix the syntax there") from None
+    return None if node is None else _yaml_value(node)
+
+
+def _yaml_value(node):
+    import yaml
+
+    if isinstance(node, yaml.MappingNode):
+        out = LDict()
+        out.line = node.start_mark.line + 1
+        for k, v in node.value:
+            key = _yaml_value(k)
+            out[key] = _yaml_value(v)
+            out.key_lines[key] = k.start_mark.line + 1
+        return out
+    if isinstance(node, yaml.SequenceNode):
+        out = LList(_yaml_value(v) for v in node.value)
+        out.line = node.start_mark.line + 1
+        return out
+    loader = yaml.SafeLoader("")
+    try:
+        return loader.construct_object(node, deep=True)
+    finally:
+        loader.dispose()
+
+
 def jsonable(x):
     """`x` with numpy scalars and arrays turned into plain Python, recursively (anything else
     unknown becomes its str), ready for `json.dumps`."""

@@ -55,3 +55,41 @@ def test_cached_npz_computes_once_and_recovers_from_a_damaged_file(tmp_path):
     assert not hit and len(calls) == 2
     _, hit = io.cached_npz(tmp_path / "off.npz", compute, use_cache=False)
     assert not hit and not (tmp_path / "off.npz").exists()
+
+
+def test_read_yaml_keeps_lines_and_names_file_and_line_of_an_error(tmp_path):
+    from interact.errors import InteractError
+
+    good = tmp_path / "good.yaml"
+    good.write_text("name: x\nitems:\n  - {a: 1}\n  - 2\n")
+    data = io.read_yaml(good)
+    assert data == {"name": "x", "items": [{"a": 1}, 2]}
+    assert data.key_lines["items"] == 2 and data["items"].line == 3
+    (tmp_path / "empty.yaml").write_text("")
+    assert io.read_yaml(tmp_path / "empty.yaml") is None
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("name: x\nitems: [1, 2\nmore: 3\n")
+    with pytest.raises(InteractError, match=r"^suite .*bad\.yaml line \d+: malformed YAML"):
+        io.read_yaml(bad, "suite")
+
+
+@pytest.mark.parametrize("reader", ["suite", "config", "parameters"])
+def test_every_yaml_reader_names_the_line(tmp_path, reader):
+    from interact.errors import InteractError
+
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("a: 1\nb: [1, 2\n")
+    with pytest.raises(InteractError, match=r"bad\.yaml line \d+: malformed YAML"):
+        if reader == "suite":
+            from interact.eval.suite import load_suite
+
+            load_suite(bad)
+        elif reader == "config":
+            from interact.optim.config import OptimConfig
+
+            OptimConfig.load(str(bad))
+        else:
+            from interact.body import BodyModel
+            from interact.body.params import read_params
+
+            read_params(bad, BodyModel.default())

@@ -35,9 +35,9 @@ def read_params(path: Path, model, index: int = 0) -> dict:
 
             raw = json.loads(path.read_text())
         elif suffix in (".yaml", ".yml"):
-            import yaml
+            from interact.io import read_yaml
 
-            raw = yaml.safe_load(path.read_text())
+            raw = read_yaml(path, "parameters")
         else:
             raise InteractError(f"{path}: parameters must be .npz, .json or .yaml")
     except (ValueError, OSError) as exc:

@@ -23,8 +23,7 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import yaml
-
+from interact import io
 from interact.errors import InteractError
 from interact.optim.config import CONFIG_DIR, OptimConfig
 from interact.scene.load import PLACEMENT_KEYS
@@ -224,12 +223,7 @@ def load_suite(name_or_path) -> Suite:
 
 def _read(path: Path) -> tuple[dict, str]:
     text = path.read_text()
-    try:
-        raw = yaml.safe_load(text) or {}
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        line = f" line {mark.line + 1}" if mark else ""
-        raise InteractError(f"{path}{line}: malformed YAML ({getattr(exc, 'problem', exc)})") from None
+    raw = io.read_yaml(path, "suite") or {}
     if not isinstance(raw, dict) or not isinstance(raw.get("prompts", []), list) or not (
             raw.get("prompts") or raw.get("include")):
         raise InteractError(f"{path}: a suite is a mapping with a non-empty `prompts:` list "

@@ -15,8 +15,7 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
 
-import yaml
-
+from interact import io
 from interact.errors import InteractError
 
 TABLE = Path(__file__).with_name("verbs.yaml")
@@ -34,7 +33,7 @@ SUBJECT = re.compile(r"^(?:the|a|an)\s+(?:person|man|woman|human|figure|guy|girl
 @lru_cache(maxsize=1)
 def verb_table() -> dict:
     """The motion verb table (interact/motion/verbs.yaml), validated."""
-    table = yaml.safe_load(TABLE.read_text())
+    table = io.read_yaml(TABLE, "verb table")
     for name, entry in table.items():
         if entry.get("kind") not in ("locomotion", "state", "cycle", "turn"):
             raise InteractError(f"{TABLE}: verb {name!r} has kind {entry.get('kind')!r}; "

@@ -5,9 +5,7 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
 
-import yaml
-
-from interact import CONFIG_DIR
+from interact import CONFIG_DIR, io
 from interact.errors import InteractError
 
 
@@ -99,10 +97,4 @@ class OptimConfig:
         if not path.exists():
             raise InteractError(f"config {name_or_path!r} not found; use a preset (default, fast, quality) "
                                 "or a YAML file path")
-        try:
-            raw = yaml.safe_load(path.read_text()) or {}
-        except yaml.YAMLError as exc:
-            mark = getattr(exc, "problem_mark", None)
-            where = f" line {mark.line + 1}" if mark else ""
-            raise InteractError(f"{path}{where}: malformed YAML ({getattr(exc, 'problem', exc)})") from None
-        return cls.from_dict(raw, str(path))
+        return cls.from_dict(io.read_yaml(path, "config") or {}, str(path))

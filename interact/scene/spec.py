@@ -4,60 +4,17 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import yaml
-
+from interact import io
 from interact.errors import InteractError
-
-
-class LDict(dict):
-    """A mapping from a YAML file that remembers its line (1-based) and each key's line."""
-
-    def __init__(self, *args, **kwargs):
-        super().__init__(*args, **kwargs)
-        self.line, self.key_lines = 0, {}
-
-
-class LList(list):
-    line: int = 0
-
-
-def _convert(node):
-    if isinstance(node, yaml.MappingNode):
-        out = LDict()
-        out.line, out.key_lines = node.start_mark.line + 1, {}
-        for k, v in node.value:
-            key = _convert(k)
-            out[key] = _convert(v)
-            out.key_lines[key] = k.start_mark.line + 1
-        return out
-    if isinstance(node, yaml.SequenceNode):
-        out = LList(_convert(v) for v in node.value)
-        out.line = node.start_mark.line + 1
-        return out
-    return _scalar(node)
-
-
-def _scalar(node):
-    loader = yaml.SafeLoader("")
-    try:
-        return loader.construct_object(node, deep=True)
-    finally:
-        loader.dispose()
+from interact.io import LDict  # noqa: F401  (the spec's mappings remember their lines)
 
 
 def read_yaml(path: Path):
-    """Parse a YAML file into LDict/LList; a syntax error becomes one line with its line number."""
-    text = Path(path).read_text()
-    try:
-        node = yaml.compose(text, Loader=yaml.SafeLoader)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None) or getattr(exc, "context_mark", None)
-        where = f" line {mark.line + 1}" if mark is not None else ""
-        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
-        raise InteractError(f"scene spec {path}{where}: malformed YAML ({problem}); fix the syntax there") from None
-    if node is None:
+    """A scene spec's YAML as LDict/LList (`interact.io.read_yaml`); empty is an error."""
+    spec = io.read_yaml(path, "scene spec")
+    if spec is None:
         raise InteractError(f"scene spec {path} is empty; give at least `objects:` (see scenes/FORMAT.md)")
-    return _convert(node)
+    return spec
 
 
 def line_of(obj, key=None) -> int | None:

@@ -11,8 +11,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 
-import yaml
-
+from interact import io
 from interact.body.self_contact import HEAD_REGIONS
 from interact.body.parts_vocab import PART_NAMES
 from interact.errors import InteractError
@@ -84,7 +83,7 @@ def load() -> dict[str, Action]:
     """name -> Action, read from the library file (checked: ids and surfaces exist)."""
     from interact.text.pose.posecodes import POSECODES
 
-    raw = yaml.safe_load(LIBRARY.read_text()) or {}
+    raw = io.read_yaml(LIBRARY, "action library") or {}
     out = {name: _entry(name, entry) for name, entry in raw.items()}
     surfaces = surface_names()
     for a in out.values():
