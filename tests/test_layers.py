@@ -14,7 +14,7 @@ ROOT = Path(interact.__file__).resolve().parent
 # lowest first; a part may import the parts before it, never one after it
 LAYERS = ["errors", "tolerances", "io", "body", "scene", "text", "measure", "checks", "result", "optim", "physics",
           "motion", "eval", "viz", "cli"]
-TEXT_LAYERS = ["encoder", "pose", "language"]     # inside `text`: the encoder, pose meaning, then language
+TEXT_LAYERS = ["encoder", "words", "pose", "language"]   # inside `text`: encoder, word lists, pose meaning, language
 TOP = {"__init__", "__main__"}   # the package's own entry points
 
 

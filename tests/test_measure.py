@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from interact import measure
+from interact import measure, tolerances
 from interact.eval.report import aggregate
 
 # ---------------------------------------------------------------------------- pure functions
@@ -32,8 +32,22 @@ def test_penetration_max_and_mean_over_penetrating_vertices():
     assert measure.penetration(np.array([0.1, 0.2])) == {"max": 0.0, "mean": 0.0, "count": 0}
 
 
+def test_deepest_penetration_per_body():
+    sdf = np.array([[0.1, -0.03, -0.01], [0.2, 0.1, 0.0]])
+    assert measure.deepest_penetration(sdf).tolist() == [0.03, 0.0]
+    assert float(measure.deepest_penetration(sdf[0])) == measure.penetration(sdf[0])["max"]
+
+
+def test_relation_distance_is_the_farthest_sides():
+    left, right = np.array([0.05, 0.01]), np.array([0.2, 0.04])
+    assert measure.relation_distance(left, right) == 0.04          # every side must touch
+    batched = measure.relation_distance(np.array([[0.05, -0.1], [0.3, 0.2]]), np.array([[0.01], [0.5]]))
+    assert batched.tolist() == [0.01, 0.5]
+    assert measure.relation_distance(np.zeros(0)) == float("inf")
+
+
 def test_requested_contact_accuracy_tolerance_is_inclusive():
-    assert measure.CONTACT_TOLERANCE == 0.02
+    assert measure.CONTACT_TOLERANCE == tolerances.CONTACT == 0.02
     assert measure.requested_contact_accuracy([0.0, 0.019, 0.02, 0.03]) == 0.75
     assert measure.requested_contact_accuracy([]) == 1.0
     assert measure.relation_distance(np.array([0.05, -0.01, 0.3])) == 0.0

@@ -3,6 +3,8 @@
 Sided parts exist as `left_X` and `right_X`; the plural group names cover both sides.
 """
 
+SIDES = ("left", "right")
+OTHER = {"left": "right", "right": "left"}   # a side -> the other side
 SIDED = (
     "hand", "palm", "fingers", "fingertips", "thumb", "wrist", "forearm", "elbow", "upper_arm",
     "shoulder", "thigh", "knee", "shin", "foot", "sole", "heel", "toes",

@@ -10,6 +10,7 @@ SMPL_BODY_JOINTS = (
 )  # the 22 joints every SMPL-family model starts with
 SMPL_JOINT = {name: i for i, name in enumerate(SMPL_BODY_JOINTS)}  # name -> index, the same in every model
 NUM_BODY_JOINTS = 21  # joints in `body_pose` (all but the pelvis)
+JOINT_ROTATIONS = ("body_pose", "left_hand_pose", "right_hand_pose")   # the articulation: all but the root
 
 _FINGERS = ("index", "middle", "pinky", "ring", "thumb")  # SMPL-H / MANO order
 HAND_JOINTS = {

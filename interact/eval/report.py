@@ -11,14 +11,14 @@ from pathlib import Path
 
 import numpy as np
 
-from interact import measure
+from interact import measure, tolerances
+from interact.body.skeleton import JOINT_ROTATIONS
 from interact.motion.evaluate import METRICS as MOTION_METRICS   # motion suites' per-sample metrics
 
 METRICS = ("non_collision", "contact", "near_contact", "requested_contact_accuracy", "penetration_max",
            "penetration_mean", "self_penetration", "text_score", "physical_stability", "root_displacement",
            "support_share")
 DIVERSITY_K = (20, 50)
-POSE_KEYS = ("body_pose", "left_hand_pose", "right_hand_pose")
 
 REFERENCES = {
     "PSI": "Y. Zhang, M. Hassan, H. Neumann, M. J. Black, S. Tang. Generating 3D People in Scenes without "
@@ -43,7 +43,7 @@ DEFINITIONS = f"""\
   strict contact score above can read 0 for a body resting on a seat; this column shows it is
   touching within 1 cm.
 - **Requested-contact accuracy**: the fraction of the prompt's parsed relations (body part ->
-  object part) whose body part comes within {100 * measure.CONTACT_TOLERANCE:.0f} cm of the object part
+  object part) whose body part comes within {100 * tolerances.CONTACT:.0f} cm of the object part
   (1 when a prompt requests none), averaged over samples.
 - **Penetration depth**: the max and the mean of -SDF over the penetrating vertices of a sample
   (0 when none penetrate), averaged over samples; shown in cm.
@@ -109,7 +109,7 @@ def diversity(out: Path, records: list[dict]) -> dict:
         f = out / "samples" / r["id"] / "result.npz"
         try:
             with np.load(f) as z:
-                poses.append(np.concatenate([z[k].reshape(-1) for k in POSE_KEYS if k in z.files]))
+                poses.append(np.concatenate([z[k].reshape(-1) for k in JOINT_ROTATIONS if k in z.files]))
         except (OSError, KeyError, ValueError):
             continue
     res = {"samples": len(poses), "features": "body_pose + left_hand_pose + right_hand_pose"}

@@ -15,8 +15,9 @@ from scipy.spatial.transform import Rotation
 
 from interact import tolerances
 from interact.body.facing import across, forward
+from interact.body.skeleton import JOINT_ROTATIONS
 from interact.body.skeleton import SMPL_JOINT as J
-POSE_KEYS = ("global_orient", "body_pose", "left_hand_pose", "right_hand_pose", "transl")
+POSE_KEYS = ("global_orient", *JOINT_ROTATIONS, "transl")   # a key state's (and a motion frame's) parameters
 
 
 @dataclass

@@ -98,3 +98,38 @@ def test_segment_distance_matches_brute_force(capsules):
             Q = joints[b, b0].numpy() + s[:, None] * (joints[b, b1] - joints[b, b0]).numpy()
             brute = np.linalg.norm(P[:, None] - Q[None], axis=-1).min()
             assert got[b, k] == pytest.approx(brute, abs=2e-3)
+
+
+def test_surface_gap_is_the_closest_approach_of_two_surfaces(body):
+    """The self-contact measure: exact closest vertex distance, batched or for one body, the same
+    whatever the chunking, and the vertices within a radius of the other surface."""
+    from interact.body.self_contact import surface, surface_gap, touching
+
+    with torch.no_grad():
+        v = body(body_pose=seed_pose("sitting")[None]).vertices
+    hand, thigh = surface(body, "left_hand"), surface(body, "left_thigh")
+    brute = float(torch.cdist(v[0, hand].double(), v[0, thigh].double()).min())
+    one = float(surface_gap(v[0], hand, thigh))
+    assert one == pytest.approx(brute, abs=1e-6)
+    assert surface_gap(v.expand(3, -1, -1), hand, thigh, chunk=7).shape == (3,)
+    assert float(surface_gap(v, hand, thigh, chunk=7)[0]) == pytest.approx(one, abs=1e-6)
+    near_a, near_b = touching(v[0].numpy(), hand, thigh, within=one + 0.01)
+    assert len(near_a) > 0 and len(near_b) > 0 and set(near_a) <= set(hand.tolist())
+    assert touching(v[0].numpy(), hand, thigh, within=one - 1e-4)[0].size == 0
+
+
+def test_facing_is_left_cross_up():
+    """A body whose left is +X and whose trunk is +Z faces -Y (SMPL: left +X, up +Y, forward +Z)."""
+    from interact.body.facing import across, forward, torso_axes
+    from interact.body.skeleton import SMPL_JOINT
+
+    j = np.zeros((22, 3))
+    j[SMPL_JOINT["left_hip"]], j[SMPL_JOINT["right_hip"]] = (0.1, 0, 0.9), (-0.1, 0, 0.9)
+    j[SMPL_JOINT["left_shoulder"]], j[SMPL_JOINT["right_shoulder"]] = (0.2, 0, 1.4), (-0.2, 0, 1.4)
+    j[SMPL_JOINT["pelvis"]], j[SMPL_JOINT["neck"]] = (0, 0, 0.9), (0, 0, 1.5)
+    assert across(j).tolist() == pytest.approx([0.6, 0, 0]) and across(j, shoulders=False)[0] == pytest.approx(0.2)
+    assert forward(across(j)).tolist() == pytest.approx([0, -0.6, 0])
+    up, fwd = torso_axes(j)
+    assert up.tolist() == pytest.approx([0, 0, 1]) and fwd.tolist() == pytest.approx([0, -1, 0])
+    t = forward(across(torch.as_tensor(j)[None]))
+    assert t[0].tolist() == pytest.approx([0, -0.6, 0])

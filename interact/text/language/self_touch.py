@@ -17,7 +17,7 @@ on the left knee", "not touching the face". Rules over a clause's body-part ment
 
 from __future__ import annotations
 
-from interact.body.parts_vocab import COMPOUND, SIDED
+from interact.body.parts_vocab import COMPOUND, OTHER, SIDED
 from interact.text.language.clauses import Mention
 from interact.text.language.intent import SelfContact
 
@@ -40,7 +40,6 @@ APART = frozenset({"away", "off", "clear"})   # "hands away from the face": kept
 OF = frozenset({"of", "the", "his", "her", "their", "my", "your"})
 TOGETHER = frozenset({"together", "clasped", "joined", "interlaced", "interlocked"})
 BOTH_HANDED = frozenset({"covering", "hugging", "cupping", "clasping", "cradling", "holding"})
-OTHER = {"left": "right", "right": "left"}
 
 
 def _subject_sides(m: Mention) -> list[str]:

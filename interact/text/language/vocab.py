@@ -7,6 +7,8 @@ land. Rules (sides, counts, negation) use the small closed word sets at the end.
 
 from __future__ import annotations
 
+from interact.text import words
+
 # base body part (a name in parts_vocab.SIDED / CENTRAL / COMPOUND) -> (singular phrasings, plural phrasings)
 BODY_WORDS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "hand": (("hand",), ("hands",)),
@@ -119,7 +121,7 @@ SIDE_LEFT = frozenset({"left"})
 SIDE_RIGHT = frozenset({"right"})
 BOTH = frozenset({"both", "two", "all"})
 ONE = frozenset({"one", "a", "single", "either", "an"})
-NEGATION = frozenset({"not", "no", "never", "without", "nor", "neither"})
+NEGATION = words.NEGATION
 STOPWORDS = frozenset(
     "a an the his her their its my your our one both two all left right of on onto upon in into at to "
     "over under above below with by from and or while is are be being he she they it person man woman "

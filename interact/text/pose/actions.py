@@ -12,14 +12,12 @@ from functools import lru_cache
 from pathlib import Path
 
 from interact import io
+from interact.body.parts_vocab import OTHER, PART_NAMES, SIDES
 from interact.body.self_contact import HEAD_REGIONS
-from interact.body.parts_vocab import PART_NAMES
 from interact.errors import InteractError
+from interact.scene.affordance import POSTURES
 
 LIBRARY = Path(__file__).resolve().parent / "actions.yaml"
-SIDES = ("left", "right")
-OTHER = {"left": "right", "right": "left"}
-POSTURES = ("sitting", "kneeling", "lying", "standing", "squatting")
 # posecodes that state a whole-body posture: (id prefix, posture)
 POSTURE_OF_CODES = (("standing", "standing"), ("lunging_", "standing"), ("kneeling", "kneeling"), ("lying_", "lying"),
                     ("sitting", "sitting"), ("squatting", "squatting"))

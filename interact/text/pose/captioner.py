@@ -104,7 +104,7 @@ SIDED: dict[str, tuple[list[str], list[str]]] = {
 }
 
 # postures: how the subject "is" (gerund phrases)
-POSTURES: dict[str, list[str]] = {
+POSTURE_PHRASES: dict[str, list[str]] = {
     "standing": ["standing", "standing upright", "standing up straight"],
     "sitting": ["sitting", "seated", "sitting down"],
     "sitting_on_ground": ["sitting on the ground", "seated on the floor"],
@@ -172,7 +172,7 @@ def _phrase_table() -> dict[str, tuple[list[str], list[str] | None, str | None]]
     for pat, (one, both) in SIDED.items():
         for s in pc.SIDES:
             table[pat.format(s=s)] = ([t.format(s=s) for t in one], both, pat)
-    for k, v in POSTURES.items():
+    for k, v in POSTURE_PHRASES.items():
         if k not in table:
             table[k] = (v, None, None)
     for k, v in PLAIN.items():

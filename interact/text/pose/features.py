@@ -21,11 +21,10 @@ from typing import Callable
 
 import torch
 
-from interact.body.skeleton import SMPL_BODY_JOINTS
+from interact.body.parts_vocab import OTHER, SIDES
+from interact.body.skeleton import SMPL_JOINT
 
-SIDES = ("left", "right")
-OTHER = {"left": "right", "right": "left"}
-JOINT = {name: i for i, name in enumerate(SMPL_BODY_JOINTS)}
+JOINT = SMPL_JOINT
 _LIMB_JOINTS = ("hip", "knee", "ankle", "foot", "shoulder", "elbow", "wrist")
 SIDE_JOINT = {s: {k: JOINT[f"{s}_{k}"] for k in _LIMB_JOINTS} for s in SIDES}
 

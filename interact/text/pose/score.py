@@ -24,6 +24,7 @@ import numpy as np
 import torch
 
 from interact.text.pose import posecodes as pc
+from interact.text.words import NEGATION
 
 # concept -> (mapping, default side, phrasings). mapping: a posecode id, or a pattern with {s}
 # (optionally "pattern|both-id": the id used when both sides are meant).
@@ -172,7 +173,6 @@ ACTION = "action:"   # vocabulary names of the action library's phrasings
 
 SIDE_WORDS = {"left": "left", "right": "right", "both": "both", "each": "both", "two": "both"}
 ONE_WORDS = {"one", "single"}
-NEGATIONS = {"not", "no", "without", "never", "isn't", "aren't", "doesn't", "don't", "nor"}
 PLURALS = {"hands", "arms", "feet", "legs", "knees", "elbows", "thighs", "shins", "wrists", "fists", "palms", "hips"}
 SIDED_MARGIN = 0.1
 _SPLIT = re.compile(r"\s*(?:,|;|\bwhile\b|\bwith\b|\band\b|\bwhilst\b)\s*")
@@ -321,7 +321,7 @@ def _neutral(clause: str) -> tuple[str, str | None, bool]:
             s = SIDE_WORDS[w]
             side = side or instrument or s
             continue
-        if w in NEGATIONS or w.endswith("n't"):
+        if w in NEGATION or w.endswith("n't"):
             negated = True
             continue
         keep.append(w)

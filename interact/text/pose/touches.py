@@ -16,8 +16,9 @@ import numpy as np
 import torch
 
 from interact import tolerances as tol
+from interact.body.parts_vocab import OTHER, SIDES
 from interact.body.self_contact import surface_gap
-from interact.text.pose.actions import OTHER, SIDES, load
+from interact.text.pose.actions import load
 
 PART_SAMPLE, SURFACE_SAMPLE = 60, 160
 
