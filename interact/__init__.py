@@ -1,5 +1,7 @@
 """interact: place a posed SMPL-family human in a 3D scene from a sentence."""
 
+import sys
+from importlib import import_module
 from pathlib import Path
 
 __version__ = "0.1.0"
@@ -9,3 +11,17 @@ __version__ = "0.1.0"
 BUILTIN = Path(__file__).resolve().parent / "builtin"
 SCENES_DIR = BUILTIN / "scenes"
 CONFIG_DIR = BUILTIN / "configs"
+
+
+def lazy_exports(package: str, exports: dict[str, str]):
+    """A package's `__getattr__` (PEP 562) that imports an exported name's module on first use, so
+    importing the package stays light: `exports` maps each public name to the module defining it."""
+
+    def __getattr__(name):
+        if name not in exports:
+            raise AttributeError(f"module {package!r} has no attribute {name!r}")
+        value = getattr(import_module(exports[name]), name)
+        setattr(sys.modules[package], name, value)
+        return value
+
+    return __getattr__

@@ -7,7 +7,7 @@
 Exports resolve lazily, so importing a light submodule (skeleton, parts_vocab) does not import torch.
 """
 
-from importlib import import_module
+from interact import lazy_exports
 
 _EXPORTS = {
     "BodyModel": "interact.body.model", "BodyOutput": "interact.body.model", "ShapedBody": "interact.body.model",
@@ -18,9 +18,4 @@ _EXPORTS = {
 __all__ = sorted(_EXPORTS)
 
 
-def __getattr__(name):
-    if name not in _EXPORTS:
-        raise AttributeError(f"module 'interact.body' has no attribute {name!r}")
-    value = getattr(import_module(_EXPORTS[name]), name)
-    globals()[name] = value
-    return value
+__getattr__ = lazy_exports(__name__, _EXPORTS)

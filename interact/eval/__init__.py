@@ -11,6 +11,8 @@ grid.png). The metrics themselves live in `interact.measure`; the command is
 `interact.cli.evaluate`. Heavy dependencies load on first use.
 """
 
+from interact import lazy_exports
+
 __all__ = ["evaluate", "load_suite", "suite_names", "Suite", "Sample", "write_report", "run_checks"]
 
 _LAZY = {
@@ -20,9 +22,4 @@ _LAZY = {
 }
 
 
-def __getattr__(name):
-    if name in _LAZY:
-        import importlib
-
-        return getattr(importlib.import_module(_LAZY[name]), name)
-    raise AttributeError(f"module 'interact.eval' has no attribute {name!r}")
+__getattr__ = lazy_exports(__name__, _LAZY)

@@ -6,7 +6,7 @@ trajectory -> files (AMASS-layout npz, BVH, animated glTF) and a report.
     motion.save("out/bench_motion")
 """
 
-from importlib import import_module
+from interact import lazy_exports
 
 _EXPORTS = {
     "animate": "interact.motion.animate", "Motion": "interact.motion.animate",
@@ -17,9 +17,4 @@ _EXPORTS = {
 __all__ = sorted(_EXPORTS)
 
 
-def __getattr__(name):
-    if name not in _EXPORTS:
-        raise AttributeError(f"module 'interact.motion' has no attribute {name!r}")
-    value = getattr(import_module(_EXPORTS[name]), name)
-    globals()[name] = value
-    return value
+__getattr__ = lazy_exports(__name__, _EXPORTS)

@@ -5,14 +5,10 @@
     result.save("out/bench")
 """
 
+from interact import lazy_exports
 from interact.optim.config import OptimConfig, Stage, Weights
 
 __all__ = ["OptimConfig", "Stage", "Weights", "optimise", "Result"]
 
 
-def __getattr__(name):
-    if name in ("optimise", "Result"):
-        from interact.optim import run
-
-        return getattr(run, name)
-    raise AttributeError(name)
+__getattr__ = lazy_exports(__name__, {"optimise": "interact.optim.run", "Result": "interact.optim.run"})

@@ -8,7 +8,7 @@ limits, human torque limits) in the scene's static geometry, holding its pose un
 Heavy dependencies (mujoco, coacd, torch) load on first use.
 """
 
-from importlib import import_module
+from interact import lazy_exports
 
 _EXPORTS = {
     "simulate": "interact.physics.simulate", "Settings": "interact.physics.simulate",
@@ -18,7 +18,4 @@ _EXPORTS = {
 __all__ = sorted(_EXPORTS)
 
 
-def __getattr__(name):
-    if name not in _EXPORTS:
-        raise AttributeError(f"module 'interact.physics' has no attribute {name!r}")
-    return getattr(import_module(_EXPORTS[name]), name)
+__getattr__ = lazy_exports(__name__, _EXPORTS)

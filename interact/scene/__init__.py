@@ -11,6 +11,7 @@
 Heavy dependencies (torch, open3d) load on first use, not at import.
 """
 
+from interact import lazy_exports
 from interact.scene.affordance import CONTACT_KINDS, POSTURES, Affordance, Contact
 
 __all__ = [
@@ -26,9 +27,4 @@ _LAZY = {
 }
 
 
-def __getattr__(name):
-    if name in _LAZY:
-        import importlib
-
-        return getattr(importlib.import_module(_LAZY[name]), name)
-    raise AttributeError(f"module 'interact.scene' has no attribute {name!r}")
+__getattr__ = lazy_exports(__name__, _LAZY)

@@ -5,9 +5,9 @@ parser into an intent), in that order: language reads pose meaning, never the ot
 Exports resolve lazily (PEP 562), so `import interact.text` imports neither torch nor the model.
 """
 
-from importlib import import_module
+from interact import lazy_exports
 
-# public name -> module that defines it (add entries here; keep this file import-free)
+# public name -> module that defines it (add entries here)
 _EXPORTS = {
     "TextEncoder": "interact.text.encoder",
     "encode": "interact.text.encoder",
@@ -25,13 +25,7 @@ _EXPORTS = {
 __all__ = sorted(_EXPORTS)
 
 
-def __getattr__(name):
-    module = _EXPORTS.get(name)
-    if module is None:
-        raise AttributeError(f"module 'interact.text' has no attribute {name!r}")
-    value = getattr(import_module(module), name)
-    globals()[name] = value
-    return value
+__getattr__ = lazy_exports(__name__, _EXPORTS)
 
 
 def __dir__():
