@@ -1,7 +1,7 @@
 """The body frame of a batch of poses and the quantities posecodes compare (after PoseScript).
 
 Input: joints (B, J, 3) in the WORLD frame (+Z up, metres); the first 22 are SMPL's body joints.
-The body's own axes come from the pose, never from a fixed world axis:
+The body's own axes come from the pose (`interact.body.facing`), never from a fixed world axis:
   left    = hips + shoulders, right -> left
   up      = pelvis -> neck, made orthogonal to `left`        (the torso's long axis)
   forward = left x up                                        (the chest normal)
@@ -21,6 +21,7 @@ from typing import Callable
 
 import torch
 
+from interact.body.facing import across, forward
 from interact.body.parts_vocab import OTHER, SIDES
 from interact.body.skeleton import SMPL_JOINT
 
@@ -70,16 +71,16 @@ class Features:
         z[2] = 1.0
         self.world_up = z
         J = JOINT
-        left = (j[:, J["left_hip"]] - j[:, J["right_hip"]]) + (j[:, J["left_shoulder"]] - j[:, J["right_shoulder"]])
+        left = across(j, J)
         self.left = unit(left)
         spine = j[:, J["neck"]] - j[:, J["pelvis"]]
         spine = spine - (spine * self.left).sum(-1, keepdim=True) * self.left
         self.up = unit(spine)
-        self.forward = torch.cross(self.left, self.up, dim=-1)
+        self.forward = forward(self.left, self.up)
         left_h = left.clone()
         left_h = left_h - (left_h @ z)[:, None] * z
         self.left_h = unit(left_h)
-        self.forward_h = torch.cross(self.left_h, z.expand_as(self.left_h), dim=-1)
+        self.forward_h = forward(self.left_h, z.expand_as(self.left_h))
         self.height = j[..., 2]
         self.floor = j[..., 2].min(dim=1).values
         L, R = SIDE_JOINT["left"], SIDE_JOINT["right"]
