@@ -97,7 +97,11 @@ class Problem:
             from interact.text.pose.score import TextScore
 
             actions = {a["action"] for a in getattr(intent, "actions", [])}
-            self.text = TextScore.from_phrases(phrases, extra=rules, allowed=actions)
+            parsed = getattr(intent, "pose_score", None)
+            if parsed is not None and parsed.phrases == tuple(phrases) and parsed.allowed == actions:
+                self.text = parsed.with_rules(rules)       # the parser's matches, not made again
+            else:
+                self.text = TextScore.from_phrases(phrases, extra=rules, allowed=actions)
             phrases = phrases or [c for _, c in rules]
             # secondary term: the wordless pose encoder (OOHMG-style), smoothed over noisy copies
             from interact.text.pose.alignment import AlignmentModel

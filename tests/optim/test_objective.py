@@ -183,3 +183,17 @@ def test_a_seated_pelvis_lies_over_its_seat():
     assert outside(0.0, 0.1) == pytest.approx(margin, abs=1e-6)          # on the edge: the margin short
     assert outside(0.0, 0.12) == pytest.approx(0.02 + margin, abs=1e-6)  # 2 cm off the plank
     assert outside(0.3, 0.0) > outside(0.26, 0.0) > 0
+
+
+def test_the_pose_score_is_the_parsers_not_built_again(piano):
+    """The parser matched the pose phrases once; the problem adds its rules to those matches and
+    selects what matching them again would."""
+    from interact.text.pose.score import TextScore
+
+    intent = piano.intent
+    assert piano.text.matched is intent.pose_score.matched
+    rules = [(p["id"], p["clause"]) for p in intent.posecodes]
+    again = TextScore.from_phrases(intent.pose_phrases, extra=rules, allowed={a["action"] for a in intent.actions})
+    assert [(s.ids, s.negated, s.similarity) for s in piano.text.posecodes] == \
+        [(s.ids, s.negated, s.similarity) for s in again.posecodes]
+    assert "pose_score" not in intent.to_dict()

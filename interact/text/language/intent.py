@@ -46,9 +46,11 @@ class Intent:
     props: list[str] = field(default_factory=list)          # hand-held objects the scene does not have
     suggestions: dict[str, list[str]] = field(default_factory=dict)   # not understood -> nearest actions
     posecodes: list[dict] = field(default_factory=list)     # {id, clause}: asked by a rule ("held wide")
+    pose_score: object = field(default=None, repr=False, compare=False)   # the pose phrases' TextScore
 
     def to_dict(self) -> dict:
         d = asdict(self)
+        del d["pose_score"]
         d["affordances"] = [{"object": o, "action": a} for o, a in self.affordances]
         for r in d["relations"]:
             r["score"] = round(float(r["score"]), 4)

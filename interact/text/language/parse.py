@@ -355,6 +355,7 @@ def _accept_actions(st: _State, found: list) -> None:
                 intent.self_contacts.append(SelfContact(body_part, surface, False, a.clause, "action"))
     allowed = {a["action"] for a in intent.actions}
     ts = TextScore.from_phrases(intent.pose_phrases, allowed=allowed) if intent.pose_phrases else TextScore()
+    intent.pose_score = ts   # the optimiser scores the pose with it
     for clause in intent.unknown + [u for u in ts.unmatched if u not in intent.unknown]:
         near = [name for name, _ in nearest_actions(clause)]
         intent.suggestions[clause] = near

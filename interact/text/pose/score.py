@@ -212,6 +212,10 @@ class TextScore:
     posecodes: list[SelectedPosecode] = field(default_factory=list)
     unmatched: list[str] = field(default_factory=list)  # phrases no concept matched (reported, not dropped)
     actions: list[ActionMatch] = field(default_factory=list)
+    # what it was built from: the phrases, the actions allowed, and the matches before `_resolve`
+    phrases: tuple[str, ...] = ()
+    allowed: frozenset | None = None
+    matched: list[SelectedPosecode] = field(default_factory=list, repr=False)
 
     # ---- construction -----------------------------------------------------------------------
     @classmethod
@@ -222,17 +226,23 @@ class TextScore:
         actions that may be chosen (None: all; the parser passes the ones it accepted)."""
         if isinstance(phrases, str):
             phrases = [phrases]
-        selected, unmatched, actions = [], [], []
+        matched, unmatched, actions = [], [], []
         for phrase in phrases:
             for clause in _clauses(phrase):
                 got = _match_clause(clause, min_similarity, margin, actions, allowed)
                 if got:
-                    selected += got
+                    matched += got
                 elif not (actions and actions[-1].clause == clause):
                     unmatched.append(clause)
-        for pid, clause in extra:
-            selected.append(SelectedPosecode(pid, clause, "(rule)", 1.0, False, (pid,), "all", "rule"))
-        return cls(_resolve(selected), unmatched, actions)
+        score = cls([], unmatched, actions, tuple(phrases), None if allowed is None else frozenset(allowed), matched)
+        return score.with_rules(extra)
+
+    def with_rules(self, extra: list[tuple[str, str]]) -> "TextScore":
+        """This score with the posecodes rules ask for, `extra` (posecode id, clause) pairs, as
+        `from_phrases(..., extra=extra)` selects them; the phrases are not matched again."""
+        rules = [SelectedPosecode(pid, clause, "(rule)", 1.0, False, (pid,), "all", "rule") for pid, clause in extra]
+        return TextScore(_resolve(self.matched + rules), list(self.unmatched), list(self.actions), self.phrases,
+                         self.allowed, self.matched)
 
     @property
     def touches(self) -> list[tuple[str, str, str]]:
