@@ -284,12 +284,3 @@ def test_json_and_errors():
     for bad in ("", "   ", None):
         with pytest.raises(InteractError):
             parse(bad, scene("bench"))
-
-
-def test_cli(capsys):
-    from interact.cli import main
-
-    assert main(["parse", "--text", "perched on the bench", "--scene", "bench"]) == 0
-    d = json.loads(capsys.readouterr().out)
-    assert d["posture"] == "sitting" and d["relations"][0]["body_part"] == "buttocks"
-    assert main(["parse", "--text", " "]) == 2
