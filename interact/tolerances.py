@@ -16,6 +16,7 @@ NEAR = 0.03             # a joint near a part (`near`), a foot on a surface (`fe
                         # support below it (`not_floating`), a foot bearing weight in a motion's key state
 APART = 0.05            # body surfaces asked to stay apart ("not touching the face") are farther than this
 NEAR_CONTACT = 0.01     # the evaluation's "near contact" metric: some vertex within this of the scene
+                        # (interact's own; the literature's contact score has no tolerance)
 TOUCH_SAMPLES = 0.025   # two even samples of body surfaces touch within this (a sample lies up to ~1 cm off
                         # the nearest vertex, so it reads CONTACT on the full mesh)
 

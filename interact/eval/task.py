@@ -11,10 +11,10 @@ import time
 import traceback
 from pathlib import Path
 
+from interact import tolerances
 from interact.io import jsonable
 
 RECORD_VERSION = 1
-NEAR_CONTACT = 0.01  # metres: interact's own "near contact" (the literature's contact score has no tolerance)
 
 # per-process caches: a worker loads each body model and scene once
 _CACHE: dict = {"bodies": {}, "scenes": {}, "done": 0}
@@ -127,7 +127,7 @@ def _pose_work(sample: dict, record: dict, draw) -> dict:
     import numpy as np
 
     sdf = np.asarray(scene.sdf(result.vertices))
-    record["metrics"]["near_contact"] = float(np.any(sdf <= NEAR_CONTACT))
+    record["metrics"]["near_contact"] = float(np.any(sdf <= tolerances.NEAR_CONTACT))
     record["metrics"]["min_sdf"] = float(sdf.min())
     record["metrics"].update(physics.pop("metrics"))
     record["physics"] = physics
