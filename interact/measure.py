@@ -42,9 +42,14 @@ def penetration(sdf: np.ndarray) -> dict:
     return {"max": float(inside.max()), "mean": float(inside.mean()), "count": int(inside.size)}
 
 
+def penetration_depth(sdf: np.ndarray) -> np.ndarray:
+    """(..., V) how deep each vertex is inside the scene (metres, 0 outside), from its SDF."""
+    return np.maximum(-np.asarray(sdf), 0.0)
+
+
 def deepest_penetration(sdf: np.ndarray) -> np.ndarray:
     """(...,) the deepest penetration (metres, 0 when none) of each body in `sdf` (..., V)."""
-    return np.maximum(-np.asarray(sdf).min(-1), 0.0)
+    return penetration_depth(sdf).max(-1)
 
 
 def relation_distance(*sides: np.ndarray):

@@ -13,6 +13,7 @@ import torch
 
 from interact import __version__
 from interact.errors import InteractError
+from interact.measure import deepest_penetration
 from interact.motion import metrics
 from interact.motion.keystates import J
 from interact.motion.steps import split_steps
@@ -187,7 +188,7 @@ def measure(motion: Motion, planner) -> None:
         rep = step_report(motion, planner, seg)
         sl = slice(seg.start, seg.end)
         rep["metrics"] = metrics.foot_skating(verts[sl], motion.body, planner.fm, motion.fps, motion.planted[sl])
-        rep["metrics"]["penetration_max_m"] = round(float(np.maximum(-sdf[sl], 0).max()), 4)
+        rep["metrics"]["penetration_max_m"] = round(float(deepest_penetration(sdf[sl]).max()), 4)
         reports.append(rep)
     by_step = {}
     for r in reports:

@@ -20,6 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
+from interact import measure
 from interact.errors import InteractError
 from interact.result import ResultFolder
 from interact.viz.overlays import (BACKGROUND, BODY_RGB, BONE_RGB, CONTACT_RGB, FLOOR_PARTS_RGB, FLOOR_RGB, FOV_DEG,
@@ -366,7 +367,7 @@ class Viewer:
         self.scores = candidate_scores(self.data, self.current, verts, sdf)
         self._contact = sdf <= CONTACT_RADIUS
         self._self_touch = self_touching(self.data, verts)
-        self._depth = np.maximum(-sdf, 0.0)
+        self._depth = measure.penetration_depth(sdf)
         self._recolour()
         if self.show_skeleton:
             self._update_skeleton()
