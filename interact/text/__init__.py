@@ -1,6 +1,6 @@
 """Text: the offline sentence encoder (`text.encoder`), pose meaning (`text.pose`: posecodes,
 postures, captions, scores, alignment) and language (`text.language`: word lists, clauses, the
-parser into an intent), in that order: language reads pose meaning, never the other way round.
+parser into an intent), in that order: language reads pose meaning, never the reverse.
 
 Exports resolve lazily (PEP 562), so `import interact.text` imports neither torch nor the model.
 """

@@ -1,4 +1,4 @@
 """The commands' tests share the physics tests' body model and private cache."""
 
-from tests.cache import private_cache  # noqa: F401  (a fresh cache folder for the session)
+from tests.cache import private_cache  # noqa: F401  (a fresh cache folder for these tests)
 from tests.physics.conftest import body  # noqa: F401
