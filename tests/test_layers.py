@@ -1,7 +1,7 @@
 """The package's imports only go down: each top-level part of `interact` imports only parts below
 it in LAYERS, each part of `text` only parts below it in TEXT_LAYERS (read from the source, every
-`import` and `from ... import`, also inside functions); no modules import each other in a loop, and at no
-level of the package do its sub-packages import each other in a loop."""
+`import` and `from ... import`, also inside functions); no modules import each other in a loop,
+and at no level of the package do its sub-packages."""
 
 from __future__ import annotations
 
