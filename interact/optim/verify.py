@@ -18,15 +18,14 @@ def verify_candidates(problem, verts: torch.Tensor, joints: torch.Tensor, terms:
     with torch.no_grad():
         d_scene = problem.scene_grid(verts).cpu().numpy()
         self_overlap = problem.self_contact.overlap(joints).amax(1).cpu().numpy()   # (B,) metres
-        rel_dist, option_of = {}, {}
-        for t in problem.targets:
+        pieces, option_of = {}, {}
+        for t in problem.targets:   # one target per side; a side in pieces where every piece must touch
             key = (t.relation.body_part, t.relation.object_part, t.relation.kind)
-            # closest approach of this side (0 inside); of its farthest piece when every piece must touch
-            per_side = measure.relation_distance(*(t.grid(verts[:, torch.as_tensor(ids)]).cpu().numpy()
-                                                   for ids in (t.groups or [t.vertex_ids])))
-            rel_dist[key] = np.maximum(rel_dist.get(key, per_side), per_side)  # every side must touch
+            pieces.setdefault(key, []).extend(t.grid(verts[:, torch.as_tensor(ids)]).cpu().numpy()
+                                              for ids in (t.groups or [t.vertex_ids]))
             if t.alternative is not None:
                 option_of[key] = t.alternative
+        rel_dist = {key: measure.relation_distance(*p) for key, p in pieces.items()}
         chosen = _chosen_options(rel_dist, option_of)
         touch_dist = [(t, surface_gap(verts, t.ids, t.surface_ids).cpu().numpy()) for t in problem.touches]
     rows = []
