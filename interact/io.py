@@ -1,6 +1,6 @@
-"""Writing folders safely (everything goes to a temporary folder beside the target and is moved
-into place only when complete, so no half-written folder ever looks like a result), and making
-data JSON-ready."""
+"""Writing files and folders safely (everything goes to a temporary file or folder beside the
+target and is moved into place only when complete, so no half-written file or folder ever looks
+like a result or a cache entry), the cache folders, and making data JSON-ready."""
 
 from __future__ import annotations
 
@@ -19,7 +19,7 @@ def atomic_folder(out: str | Path, overwrite: bool = False):
     (replacing an existing `out` only when `overwrite`); on any error nothing is left behind."""
     out = Path(out)
     if out.exists() and not overwrite:
-        raise InteractError(f"{out} already exists; pass --overwrite (overwrite=True) or choose another --out")
+        raise InteractError(f"{out} already exists; overwrite it or choose another folder", arg="overwrite")
     tmp = _temporary_beside(out)
     try:
         yield tmp
@@ -35,6 +35,68 @@ def atomic_folder(out: str | Path, overwrite: bool = False):
         raise
 
 
+@contextmanager
+def atomic_file(path: str | Path):
+    """`with atomic_file(path) as tmp:` write the file `tmp` (beside `path`, with its suffix); when
+    the block ends well `tmp` replaces `path` in one step, on any error it is removed."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.tmp-", suffix=path.suffix)
+    os.close(fd)
+    try:
+        yield Path(tmp)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def write_bytes(path: str | Path, data: bytes) -> None:
+    """Write `data` to `path` atomically (`atomic_file`)."""
+    with atomic_file(path) as tmp:
+        tmp.write_bytes(data)
+
+
+def save_npz(path: str | Path, **arrays) -> None:
+    """`numpy.savez(path, **arrays)`, atomically (`atomic_file`)."""
+    import numpy as np
+
+    with atomic_file(path) as tmp:
+        np.savez(tmp, **arrays)
+
+
+def content_hash(*parts) -> str:
+    """The sha256 hex digest of `parts` in order (text as utf-8, bytes, numpy arrays as their bytes
+    in C order): the name of a cache entry keyed by what it was computed from."""
+    import hashlib
+
+    import numpy as np
+
+    h = hashlib.sha256()
+    for p in parts:
+        h.update(p.encode() if isinstance(p, str) else p if isinstance(p, bytes) else np.ascontiguousarray(p).tobytes())
+    return h.hexdigest()
+
+
+def cached_npz(path: str | Path, compute, use_cache: bool = True) -> tuple[dict, bool]:
+    """The arrays in the cache file `path`, or else `compute()`'s (a dict of arrays), saved at
+    `path` atomically; (arrays, whether they came from the cache). A damaged file is computed
+    again; without `use_cache` the file is neither read nor written."""
+    import numpy as np
+
+    path = Path(path)
+    if use_cache and path.is_file():
+        try:
+            with np.load(path) as z:
+                return {k: z[k] for k in z.files}, True
+        except (OSError, ValueError, KeyError, EOFError):
+            pass
+    arrays = compute()
+    if use_cache:
+        save_npz(path, **arrays)
+    return arrays, False
+
+
 def cache_dir(kind: str) -> Path:
     """Where interact caches what it computes once (`kind`: sdf, embeddings, convex, mass...):
     `$INTERACT_CACHE_DIR/<kind>`, default `~/.cache/interact/<kind>`."""
@@ -48,7 +110,7 @@ def check_writable(out: str | Path, overwrite: bool = False) -> None:
     `overwrite`, or its parent cannot be created or written)."""
     out = Path(out)
     if out.exists() and not overwrite:
-        raise InteractError(f"{out} already exists; pass --overwrite or choose another --out")
+        raise InteractError(f"{out} already exists; overwrite it or choose another folder", arg="overwrite")
     shutil.rmtree(_temporary_beside(out))
 
 
@@ -59,7 +121,59 @@ def _temporary_beside(out: Path) -> Path:
         return Path(tempfile.mkdtemp(prefix=f".{out.name}.tmp-", dir=out.parent))
     except OSError as exc:
         raise InteractError(f"cannot write {out}: {exc.strerror or exc} in {out.parent}; "
-                            "choose an --out in a folder you can write") from None
+                            "choose a folder you can write", arg="out") from None
+
+
+class LDict(dict):
+    """A mapping from a YAML file that remembers its line (1-based) and each key's line."""
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.line, self.key_lines = 0, {}
+
+
+class LList(list):
+    """A list from a YAML file that remembers its line (1-based)."""
+    line: int = 0
+
+
+def read_yaml(path: str | Path, what: str = ""):
+    """The YAML file `path` as plain values in LDict / LList (None when empty). A syntax error is
+    one line naming `what` (e.g. "suite"), the file and the line."""
+    import yaml
+
+    path = Path(path)
+    label = f"{what} {path}" if what else str(path)
+    try:
+        node = yaml.compose(path.read_text(), Loader=yaml.SafeLoader)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None) or getattr(exc, "context_mark", None)
+        line = f" line {mark.line + 1}" if mark is not None else ""
+        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
+        raise InteractError(f"{label}{line}: malformed YAML ({problem}); fix the syntax there") from None
+    return None if node is None else _yaml_value(node)
+
+
+def _yaml_value(node):
+    import yaml
+
+    if isinstance(node, yaml.MappingNode):
+        out = LDict()
+        out.line = node.start_mark.line + 1
+        for k, v in node.value:
+            key = _yaml_value(k)
+            out[key] = _yaml_value(v)
+            out.key_lines[key] = k.start_mark.line + 1
+        return out
+    if isinstance(node, yaml.SequenceNode):
+        out = LList(_yaml_value(v) for v in node.value)
+        out.line = node.start_mark.line + 1
+        return out
+    loader = yaml.SafeLoader("")
+    try:
+        return loader.construct_object(node, deep=True)
+    finally:
+        loader.dispose()
 
 
 def jsonable(x):

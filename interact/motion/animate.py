@@ -13,6 +13,7 @@ import torch
 
 from interact import __version__
 from interact.errors import InteractError
+from interact.measure import deepest_penetration
 from interact.motion import metrics
 from interact.motion.keystates import J
 from interact.motion.steps import split_steps
@@ -122,9 +123,9 @@ def animate(text: str, scene, body=None, seconds: float | None = None, fps: int 
     timings = {}
     t_start = time.perf_counter()
     if fps < 1 or fps > 240:
-        raise InteractError(f"--fps must be between 1 and 240, got {fps}")
+        raise InteractError(f"fps must be between 1 and 240, got {fps}", arg="fps")
     if seconds is not None and not (0.5 <= seconds <= 120):
-        raise InteractError(f"--seconds must be between 0.5 and 120, got {seconds}")
+        raise InteractError(f"seconds must be between 0.5 and 120, got {seconds}", arg="seconds")
     scene = scene if isinstance(scene, Scene) else Scene.load(scene)
     body = BodyModel.load(body)
     steps = split_steps(text, scene)
@@ -187,7 +188,7 @@ def measure(motion: Motion, planner) -> None:
         rep = step_report(motion, planner, seg)
         sl = slice(seg.start, seg.end)
         rep["metrics"] = metrics.foot_skating(verts[sl], motion.body, planner.fm, motion.fps, motion.planted[sl])
-        rep["metrics"]["penetration_max_m"] = round(float(np.maximum(-sdf[sl], 0).max()), 4)
+        rep["metrics"]["penetration_max_m"] = round(float(deepest_penetration(sdf[sl]).max()), 4)
         reports.append(rep)
     by_step = {}
     for r in reports:

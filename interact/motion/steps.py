@@ -15,8 +15,7 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
 
-import yaml
-
+from interact import io
 from interact.errors import InteractError
 
 TABLE = Path(__file__).with_name("verbs.yaml")
@@ -34,7 +33,7 @@ SUBJECT = re.compile(r"^(?:the|a|an)\s+(?:person|man|woman|human|figure|guy|girl
 @lru_cache(maxsize=1)
 def verb_table() -> dict:
     """The motion verb table (interact/motion/verbs.yaml), validated."""
-    table = yaml.safe_load(TABLE.read_text())
+    table = io.read_yaml(TABLE, "verb table")
     for name, entry in table.items():
         if entry.get("kind") not in ("locomotion", "state", "cycle", "turn"):
             raise InteractError(f"{TABLE}: verb {name!r} has kind {entry.get('kind')!r}; "
@@ -85,8 +84,8 @@ def find_verbs(text: str) -> list[tuple[int, int, str]]:
 def split_steps(text: str, scene=None) -> list[Step]:
     """Cut a motion sentence into `Step`s (see the module docstring)."""
     if not isinstance(text, str) or not text.strip():
-        raise InteractError("the motion text is empty; say what the body does, e.g. --text 'walks to the bench "
-                            "and sits down'")
+        raise InteractError("the motion text is empty; say what the body does, e.g. 'walks to the bench "
+                            "and sits down'", arg="text")
     clean = re.sub(r"\s+", " ", text.lower().strip()).rstrip(".!")
     pieces = [p for p in SEPARATORS.split(clean) if p and p.strip()]
     groups: list[str] = []

@@ -355,6 +355,7 @@ def _accept_actions(st: _State, found: list) -> None:
                 intent.self_contacts.append(SelfContact(body_part, surface, False, a.clause, "action"))
     allowed = {a["action"] for a in intent.actions}
     ts = TextScore.from_phrases(intent.pose_phrases, allowed=allowed) if intent.pose_phrases else TextScore()
+    intent.pose_score = ts   # the optimiser scores the pose with it
     for clause in intent.unknown + [u for u in ts.unmatched if u not in intent.unknown]:
         near = [name for name, _ in nearest_actions(clause)]
         intent.suggestions[clause] = near
@@ -517,7 +518,7 @@ def parse(prompt: str, scene=None, encoder=None) -> Intent:
     """Parse `prompt` against `scene` (an object with `.affordances`, `.part_names()` and
     `.objects`, or a built-in scene name; None means a bare floor) into an `Intent`."""
     if not isinstance(prompt, str) or not prompt.strip():
-        raise InteractError("the prompt is empty: pass a sentence such as --text 'sitting on the bench'")
+        raise InteractError("the prompt is empty: pass a sentence such as 'sitting on the bench'", arg="text")
     if isinstance(scene, str):
         from interact.scene import Scene
 
@@ -525,7 +526,7 @@ def parse(prompt: str, scene=None, encoder=None) -> Intent:
     if scene is None:
         scene = FloorOnly()
     if encoder is None:
-        from interact.text.language.encoder import get_encoder
+        from interact.text.encoder import get_encoder
 
         encoder = get_encoder()
     return _parse(Matcher(scene, encoder), prompt.strip())

@@ -24,6 +24,7 @@ import numpy as np
 import torch
 
 from interact.text.pose import posecodes as pc
+from interact.text.words import NEGATION
 
 # concept -> (mapping, default side, phrasings). mapping: a posecode id, or a pattern with {s}
 # (optionally "pattern|both-id": the id used when both sides are meant).
@@ -172,7 +173,6 @@ ACTION = "action:"   # vocabulary names of the action library's phrasings
 
 SIDE_WORDS = {"left": "left", "right": "right", "both": "both", "each": "both", "two": "both"}
 ONE_WORDS = {"one", "single"}
-NEGATIONS = {"not", "no", "without", "never", "isn't", "aren't", "doesn't", "don't", "nor"}
 PLURALS = {"hands", "arms", "feet", "legs", "knees", "elbows", "thighs", "shins", "wrists", "fists", "palms", "hips"}
 SIDED_MARGIN = 0.1
 _SPLIT = re.compile(r"\s*(?:,|;|\bwhile\b|\bwith\b|\band\b|\bwhilst\b)\s*")
@@ -212,6 +212,10 @@ class TextScore:
     posecodes: list[SelectedPosecode] = field(default_factory=list)
     unmatched: list[str] = field(default_factory=list)  # phrases no concept matched (reported, not dropped)
     actions: list[ActionMatch] = field(default_factory=list)
+    # what it was built from: the phrases, the actions allowed, and the matches before `_resolve`
+    phrases: tuple[str, ...] = ()
+    allowed: frozenset | None = None
+    matched: list[SelectedPosecode] = field(default_factory=list, repr=False)
 
     # ---- construction -----------------------------------------------------------------------
     @classmethod
@@ -222,17 +226,23 @@ class TextScore:
         actions that may be chosen (None: all; the parser passes the ones it accepted)."""
         if isinstance(phrases, str):
             phrases = [phrases]
-        selected, unmatched, actions = [], [], []
+        matched, unmatched, actions = [], [], []
         for phrase in phrases:
             for clause in _clauses(phrase):
                 got = _match_clause(clause, min_similarity, margin, actions, allowed)
                 if got:
-                    selected += got
+                    matched += got
                 elif not (actions and actions[-1].clause == clause):
                     unmatched.append(clause)
-        for pid, clause in extra:
-            selected.append(SelectedPosecode(pid, clause, "(rule)", 1.0, False, (pid,), "all", "rule"))
-        return cls(_resolve(selected), unmatched, actions)
+        score = cls([], unmatched, actions, tuple(phrases), None if allowed is None else frozenset(allowed), matched)
+        return score.with_rules(extra)
+
+    def with_rules(self, extra: list[tuple[str, str]]) -> "TextScore":
+        """This score with the posecodes rules ask for, `extra` (posecode id, clause) pairs, as
+        `from_phrases(..., extra=extra)` selects them; the phrases are not matched again."""
+        rules = [SelectedPosecode(pid, clause, "(rule)", 1.0, False, (pid,), "all", "rule") for pid, clause in extra]
+        return TextScore(_resolve(self.matched + rules), list(self.unmatched), list(self.actions), self.phrases,
+                         self.allowed, self.matched)
 
     @property
     def touches(self) -> list[tuple[str, str, str]]:
@@ -321,7 +331,7 @@ def _neutral(clause: str) -> tuple[str, str | None, bool]:
             s = SIDE_WORDS[w]
             side = side or instrument or s
             continue
-        if w in NEGATIONS or w.endswith("n't"):
+        if w in NEGATION or w.endswith("n't"):
             negated = True
             continue
         keep.append(w)
@@ -336,7 +346,7 @@ def _neutral(clause: str) -> tuple[str, str | None, bool]:
 
 @lru_cache(maxsize=1)
 def _vocab():
-    from interact.text.language.encoder import encode
+    from interact.text.encoder import encode
 
     from interact.text.pose.actions import load
 
@@ -355,7 +365,7 @@ def _vocab():
 
 def _sims(text: str) -> dict[str, tuple[float, str]]:
     """concept -> (best similarity, best phrasing) for one side-neutral clause."""
-    from interact.text.language.encoder import encode
+    from interact.text.encoder import encode
 
     names, texts, emb = _vocab()
     e = np.asarray(encode([text]), dtype=np.float32)[0]
