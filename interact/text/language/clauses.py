@@ -122,8 +122,11 @@ def facing_of(tokens: list[str]) -> str | None:
 
 def preposition(tokens: list[str], start: int, reach: int = 6) -> str:
     """How the words before a mention at `start` relate the body to it: "contact" ("on the bridge",
-    "on the seat of the bike"), "place" ("at the piano", "next to the bike") or ""."""
+    "on the seat of the bike"), "place" ("at the piano", "next to the bike"), "apart" ("lifted off
+    the ground", "clear of the floor") or ""."""
     for t in reversed(tokens[max(0, start - reach):start]):
+        if t in V.SEPARATING_PREPOSITIONS:
+            return "apart"
         if t in V.CONTACT_PREPOSITIONS:
             return "contact"
         if t in V.LOCATIVE_PREPOSITIONS:

@@ -219,6 +219,15 @@ def _body_on_body(p: Matcher, st: _State, c: _Clause) -> bool:
     return False
 
 
+def _kept_apart(p: Matcher, st: _State, c: _Clause) -> bool:
+    """ "the right foot lifted off the ground": a body part kept from what it names is a pose phrase,
+    no contact."""
+    if not (c.bodies and c.objs) or any(preposition(c.tokens, o.start) != "apart" for o in c.objs):
+        return False
+    st.intent.pose_phrases.append(c.text)
+    return True
+
+
 def _explicit_contact(p: Matcher, st: _State, c: _Clause) -> bool:
     """ "hands on the piano keys": a relation per subject body part, plus the affordance it belongs to."""
     if not (c.bodies and c.objs):
@@ -314,19 +323,22 @@ def _pose_or_unknown(p: Matcher, st: _State, c: _Clause) -> bool:
 
 
 _CLAUSE_STEPS = (_note_props, _action_naming_things, _warn_missing, _self_contact, _negated, _names_missing_object,
-                 _remember_objects, _body_on_body, _explicit_contact, _affordance, _stated_posture, _pose_or_unknown)
+                 _remember_objects, _body_on_body, _kept_apart, _explicit_contact, _affordance, _stated_posture, _pose_or_unknown)
 
 
 # ---------------------------------------------------------------------------------------------
 # after the clauses
 
 def _find_actions(st: _State) -> list:
-    """Library actions the pose phrases name; their postures are implied (a stated one wins)."""
+    """Library actions the pose phrases name; their postures, and those of whole-body posecodes
+    (a lunge, a bow), are implied (a stated one wins)."""
     if not st.intent.pose_phrases:
         return []
-    found = TextScore.from_phrases(st.intent.pose_phrases).actions
-    st.implied += [p for p in (ACTIONS()[a.action].body_posture for a in found) if p]
-    return found
+    ts = TextScore.from_phrases(st.intent.pose_phrases)
+    st.implied += [p for p in (ACTIONS()[a.action].body_posture for a in ts.actions) if p]
+    st.implied += [posture for sel in ts.posecodes for i in sel.ids for prefix, posture in T.POSECODE_POSTURES
+                   if i.startswith(prefix) and not sel.negated]
+    return ts.actions
 
 
 def _accept_actions(st: _State, found: list) -> None:

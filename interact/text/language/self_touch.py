@@ -12,6 +12,7 @@ on the left knee", "not touching the face". Rules over a clause's body-part ment
 - sides: the words' own; "other"/"opposite" or a part of the same limb ("foot on the knee",
   "hand on the elbow") takes the other side; both subjects on a plural surface pair up by side
   ("hands on the knees": each hand on its own knee); no side word: the right, or both for plurals;
+- "in front of", "near", "at the height of": where, not a touch;
 - negation, or "away from" / "off" between the two: the parts must stay apart.
 """
 
@@ -35,7 +36,8 @@ TOUCH_VERBS = frozenset("""cover covers covering touch touches touching scratch 
     grasping cradle cradles cradling press presses pressing pressed resting rests grip grips gripping gripped
     squeeze squeezes squeezing slap slaps slapping lay lays laying place places placing placed put puts putting
     prop props propping propped shield shields shielding tuck tucks tucking wrap wraps wrapping""".split())
-PLACES = frozenset({"front", "near", "next", "above", "below", "beside", "beyond", "past"})
+PLACES = frozenset({"front", "near", "next", "above", "below", "beside", "beyond", "past",
+                    "height", "level", "high", "low"})   # "arms at the height of the shoulders": a level, not a touch
 APART = frozenset({"away", "off", "clear"})   # "hands away from the face": kept apart
 OF = frozenset({"of", "the", "his", "her", "their", "my", "your"})
 TOGETHER = frozenset({"together", "clasped", "joined", "interlaced", "interlocked"})

@@ -34,3 +34,7 @@ POSTURE_VERB = {"standing": "stand", "sitting": "sit", "lying": "lie", "kneeling
                 "leaning": "lean", "walking": "walk", "riding": "ride"}
 # a limb family's limb: "kneeling on one knee" leaves the whole leg to the pose score
 LIMB = {"hand": "upper_limb", "arm": "upper_limb", "foot": "lower_limb", "leg": "lower_limb"}
+# posecodes (by id prefix) that stand the body on its feet when the prompt states no posture ("a wide lunge to
+# the left", "takes a deep bow"); postures that lift a foot ("standing on the left leg") are left out
+POSECODE_POSTURES = (("side_lunge_", "standing"), ("lunging_", "standing"), ("bowing", "standing"),
+                     ("deep_bow", "standing"))

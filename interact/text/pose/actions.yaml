@@ -92,7 +92,7 @@ legs_crossed_seated:
   phrases: [legs crossed, sitting with the legs crossed, one leg crossed over the other, crossing the legs on a chair]
   posture: sitting
   side: right
-  posecodes: [knees_together]
+  posecodes: [knees_together, "{s}_leg_crossed"]
   touches: ["{s}_thigh {o}_knee"]
 ankle_on_knee:
   phrases: [ankle on the knee, sitting with one ankle resting on the other knee, figure four leg cross, foot on the other knee]

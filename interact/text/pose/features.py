@@ -164,12 +164,14 @@ QUANTITIES: dict[str, Quantity] = {
     "wrist_to_hip": Quantity(lambda F_, s: norm(F_.s(s, "wrist") - (
         F_.s(s, "hip") + _offset(F_, F_.side_dir(s), 0.09) + _offset(F_, F_.up, 0.10))), "m"),
     "wrist_to_knee": Quantity(lambda F_, s: norm(F_.s(s, "wrist") - F_.s(s, "knee")), "m"),
+    "wrist_to_thigh": Quantity(lambda F_, s: norm(F_.s(s, "wrist") - 0.5 * (F_.s(s, "hip") + F_.s(s, "knee"))), "m"),
     "wrist_to_ankle": Quantity(lambda F_, s: norm(F_.s(s, "wrist") - F_.s(s, "ankle")), "m"),
     "wrist_to_crown": Quantity(lambda F_, s: norm(F_.s(s, "wrist") - (F_.p("head") + _offset(F_, F_.up, 0.10))), "m"),
     "wrist_to_chest_front": Quantity(lambda F_, s: norm(F_.s(s, "wrist") - (
         F_.p("spine3") + _offset(F_, F_.forward, 0.20))), "m"),
     "wrist_to_other_elbow": Quantity(lambda F_, s: norm(F_.s(s, "wrist") - F_.s(OTHER[s], "elbow")), "m"),
     # legs
+    "knee_over_other": Quantity(lambda F_, s: F_.s(s, "knee")[:, 2] - F_.s(OTHER[s], "knee")[:, 2], "m"),
     "knee_over_hip": Quantity(lambda F_, s: F_.s(s, "knee")[:, 2] - F_.s(s, "hip")[:, 2], "m"),
     "ankle_ahead": Quantity(lambda F_, s: dot(F_.s(s, "ankle") - F_.p("pelvis"), F_.forward_h), "m"),
     # two-sided distances

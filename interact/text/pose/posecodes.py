@@ -60,6 +60,8 @@ SIDED_ROWS = (
     ("{s}_hand_on_hip", "position", "{s}_hand_place", "the {s} hand is on the hip", "{s}_arm", "wrist_to_hip", (("<", 0.12),)),
     ("{s}_hand_on_knee", "position", "{s}_hand_place", "the {s} hand is on the {s} knee", "{s}_arm", "wrist_to_knee",
      (("<", 0.14),)),
+    ("{s}_hand_on_thigh", "position", "{s}_hand_place", "the {s} hand is on the {s} thigh", "{s}_arm", "wrist_to_thigh",
+     (("<", 0.14),)),
     ("{s}_hand_near_foot", "position", "{s}_hand_place", "the {s} hand touches the {s} foot", "{s}_arm", "wrist_to_ankle",
      (("<", 0.25),)),
     ("{s}_hand_at_chest", "position", "{s}_hand_place", "the {s} hand is in front of the chest", "{s}_arm",
@@ -273,5 +275,5 @@ def conflicts(a: str, b: str) -> bool:
 # posecodes that need the torso away from vertical: the optimiser's upright rule gives way to them
 TORSO_OFF_VERTICAL = frozenset({
     "torso_horizontal", "torso_lean_forward", "torso_lean_back", "facing_up", "facing_down", "bending_forward",
-    "all_fours", "lying_on_back", "lying_on_front", "lying_on_left_side", "lying_on_right_side",
+    "all_fours", "bowing", "deep_bow", "handstand", "headstand", "lying_on_back", "lying_on_front", "lying_on_left_side", "lying_on_right_side",
 })

@@ -59,6 +59,11 @@ SIDED_POSTURES = (
      "{s}_arm_pose", ("{s}_arm",)),
     ("pointing_{s}", "pointing forward with the {s} arm", ("{s}_arm_forward", "{s}_elbow_straight", "{s}_arm_horizontal"),
      "{s}_arm_pose", ("{s}_arm",)),
+    ("side_lunge_{s}", "in a side lunge onto the {s} leg", (
+        ("torso_up", None, ">", 0.6), ("feet_apart", None, ">", 0.85), ("knee_angle", "{s}", "<", 125.0),
+        ("knee_angle", "{o}", ">", 150.0), "{s}_foot_on_ground", "{o}_foot_on_ground"), "posture", LEGS),
+    ("{s}_leg_crossed", "the {s} leg is crossed over the {o}", (
+        ("knee_over_other", "{s}", ">", 0.04), ("knees_apart", None, "<", 0.22)), "{s}_leg_cross", ("{s}_leg",)),
     ("{s}_hand_on_head", "the {s} hand rests on the head", (("wrist_to_crown", "{s}", "<", 0.16),),
      "{s}_arm_pose", ("{s}_arm",)),
 )
@@ -68,6 +73,14 @@ TRAILING_POSTURES = (
      + both("{}_knee_on_ground"), "posture", LEGS),
     ("bending_forward", "bending forward", ("torso_lean_forward", ("torso_up", None, "<", 0.8)) + per_side(
         ("hip_angle", "{x}", "<", 135.0), ("knee_angle", "{x}", ">", 140.0)), "posture_torso", ("torso",)),
+    ("bowing", "bowing", (("torso_up", None, "<", 0.94), ("torso_up", None, ">", 0.45), ("torso_lean", None, ">", 0.3))
+     + per_side(("knee_angle", "{x}", ">", 140.0)), "posture_torso", ("torso",)),
+    ("deep_bow", "bowing deeply, the upper body level", (("torso_up", None, "<", 0.6), ("torso_up", None, ">", -0.25),
+     ("torso_lean", None, ">", 0.75)) + per_side(("knee_angle", "{x}", ">", 140.0)), "posture_torso", ("torso",)),
+    ("handstand", "in a handstand", (("torso_up", None, "<", -0.75),) + both("{}_hand_on_ground")
+     + per_side(("foot_height", "{x}", ">", 1.0)), "posture", LEGS + ARMS),
+    ("headstand", "in a headstand", (("torso_up", None, "<", -0.75), "head_on_ground")
+     + per_side(("foot_height", "{x}", ">", 0.9)), "posture", LEGS),
     ("t_pose", "in a T-pose, arms straight out to the sides", both("{}_arm_sideways") + both("{}_arm_horizontal")
      + both("{}_elbow_straight"), "arms_pose", ARMS),
     ("arms_spread", "arms spread wide", ("hands_spread_wide",) + both("{}_hand_to_side"), "arms_pose", ARMS),
@@ -78,5 +91,6 @@ TRAILING_POSTURES = (
     ("arms_raised", "both arms raised above the head", both("{}_hand_above_head") + both("{}_arm_up"), "arms_pose", ARMS),
     ("arms_down", "arms hanging down by the sides", both("{}_arm_down"), "arms_pose", ARMS),
     ("hands_on_knees", "hands on the knees", both("{}_hand_on_knee"), "arms_pose", ARMS),
+    ("hands_on_thighs", "hands on the thighs", both("{}_hand_on_thigh"), "arms_pose", ARMS),
     ("touching_toes", "touching the toes", both("{}_hand_near_foot"), "arms_pose", ARMS + ("torso",)),
 )

@@ -39,13 +39,21 @@ CONCEPTS: dict[str, tuple[str, str, list[str]]] = {
         "arms outstretched", "holding the arms out wide", "opening the arms wide", "arm stretched out to the side",
         "extending the arm sideways", "arm out to the side", "wings spread", "arms open for a hug",
     ]),
-    "t_pose": ("t_pose", "both", ["T-pose", "T pose", "in a T-pose", "arms straight out horizontally like the letter T"]),
+    "t_pose": ("t_pose", "both", [
+        "T-pose", "T pose", "in a T-pose", "arms straight out horizontally like the letter T",
+        "arms straight out to the sides at shoulder height", "arms apart at the level of the shoulders",
+        "arms stretched out sideways at shoulder level", "arms held out horizontally to both sides",
+    ]),
+    "arms_shoulder_height": ("{s}_hand_shoulder_height", "any", [
+        "arms at shoulder height", "hands at the height of the shoulders", "arms held at shoulder level",
+        "arm raised to shoulder height", "hands level with the shoulders", "lifting the arms to shoulder height",
+    ]),
     "squatting": ("squatting", "both", [
         "squatting", "squatting down", "crouching down low", "crouching", "in a deep squat", "crouched low",
         "hunkering down", "doing a squat", "squat with knees bent and heels down", "sitting on the heels in a crouch",
     ]),
     "kneel_one": ("kneeling_on_{s}_knee|kneeling", "any", [
-        "kneeling on one knee", "down on one knee", "on one knee", "kneeling with one knee on the ground",
+        "kneeling on one knee", "down on one knee", "on one knee", "kneeling on the left knee", "one knee down", "kneeling with one knee on the ground",
         "proposing on one knee", "genuflecting", "taking a knee", "kneeling on the knee", "one knee on the floor",
     ]),
     "kneeling": ("kneeling", "both", [
@@ -65,7 +73,8 @@ CONCEPTS: dict[str, tuple[str, str, list[str]]] = {
     ]),
     "leg_raised": ("{s}_leg_raised", "any", [
         "raising the leg", "lifting the leg", "leg raised", "leg up in the air", "lifting the foot off the ground",
-        "kicking the leg up", "foot raised", "leg lifted high",
+        "kicking the leg up", "foot raised", "leg lifted high", "foot lifted off the ground", "foot off the ground",
+        "leg held up", "foot in the air",
     ]),
     "knee_raised": ("{s}_knee_raised", "any", [
         "raising the knee", "knee up to the chest", "lifting the knee high", "high knee", "knee raised",
@@ -74,9 +83,7 @@ CONCEPTS: dict[str, tuple[str, str, list[str]]] = {
         "sitting", "sitting down", "seated", "sitting on a chair", "sit", "taking a seat", "perched on a seat",
         "sitting upright on a stool",
     ]),
-    "sitting_ground": ("sitting_on_ground", "both", [
-        "sitting on the floor", "sitting on the ground", "sitting with legs stretched out",
-    ]),
+    "sitting_ground": ("sitting_on_ground", "both", ["sitting on the floor", "sitting on the ground"]),
     "standing": ("standing", "both", [
         "standing", "standing up", "standing upright", "standing straight", "upright stance", "stand tall",
     ]),
@@ -100,8 +107,24 @@ CONCEPTS: dict[str, tuple[str, str, list[str]]] = {
         "lunge with the leg forward", "fencing lunge",
     ]),
     "bending_forward": ("bending_forward", "both", [
-        "bending forward", "bending over", "bent over at the waist", "leaning forward", "bowing", "bending down",
-        "stooping", "folding forward at the hips",
+        "bending forward", "bending over", "bent over at the waist", "bending down",
+        "stooping", "folding forward at the hips", "bending the upper body down", "bent forward at the hips",
+    ]),
+    "bowing": ("bowing", "both", [
+        "bowing", "bows", "takes a bow", "bowing forward", "a slight bow", "bowing the upper body",
+        "leaning forward", "tilting the upper body forward", "inclining the torso forward", "leaning the torso forward",
+    ]),
+    "deep_bow": ("deep_bow", "both", [
+        "a deep bow", "takes a deep bow", "bowing deeply", "bowing low", "deep bow from the waist",
+        "upper body bent forward until it is horizontal", "torso parallel to the ground",
+    ]),
+    "handstand": ("handstand", "both", [
+        "handstand", "doing a handstand", "standing on the hands", "upside down on the hands", "performs a handstand",
+    ]),
+    "headstand": ("headstand", "both", ["headstand", "doing a headstand", "standing on the head", "upside down on the head"]),
+    "side_lunge": ("side_lunge_{s}", "any", [
+        "side lunge", "lunge to the side", "lateral lunge", "wide lunge to the side", "lunging sideways",
+        "a wide lunge to one side", "stepping out to the side into a lunge",
     ]),
     "arms_crossed": ("arms_crossed", "both", [
         "arms crossed", "crossing the arms", "arms folded across the chest", "folding the arms", "with crossed arms",
@@ -129,11 +152,14 @@ CONCEPTS: dict[str, tuple[str, str, list[str]]] = {
     "hand_behind": ("{s}_hand_behind", "any", ["hands behind the back", "hand behind the back", "arms behind the back"]),
     "arm_down": ("{s}_arm_down|arms_down", "any", [
         "arms down", "arms at the sides", "arms hanging down", "arms relaxed by the sides", "hands by the sides",
-        "arm hanging loosely", "arm lowered",
+        "arm hanging loosely", "arm lowered", "lets the hands hang down", "hands hanging down", "letting the arms hang",
+        "arms down along the body", "arms resting along the body", "arms by the side of the body",
     ]),
     "knee_bent": ("{s}_knee_bent", "any", ["knees bent", "bending the knee", "bent legs", "flexing the knees", "knee bent"]),
     "knee_straight": ("{s}_knee_straight", "any", [
         "legs straight", "straight legs", "knees locked", "extending the leg", "leg straight", "straightening the leg",
+        "stretches out the legs", "legs stretched out", "stretching the legs out in front", "extending both legs",
+        "legs extended", "leg stretched out",
     ]),
     "knee_right_angle": ("{s}_knee_right_angle", "any", ["knee bent at a right angle", "knee at ninety degrees"]),
     "elbow_bent": ("{s}_elbow_bent", "any", ["elbow bent", "bending the arm", "bent arms", "flexing the elbow", "arm bent"]),
@@ -145,11 +171,23 @@ CONCEPTS: dict[str, tuple[str, str, list[str]]] = {
     "lean_back": ("torso_lean_back", "both", ["leaning back", "leaning backwards", "arching backwards", "reclining"]),
     "hand_in_front": ("{s}_hand_in_front", "any", ["hand in front of the body", "holding the hands out in front"]),
     "hands_on_knees": ("{s}_hand_on_knee|hands_on_knees", "any", ["hands on knees", "hands resting on the knees", "hand on the knee"]),
+    "hands_on_thighs": ("{s}_hand_on_thigh|hands_on_thighs", "any", [
+        "hands on the thighs", "hands resting on the thighs", "hand on the thigh", "palms on the thighs",
+        "hands placed on the upper legs",
+    ]),
     "foot_forward": ("{s}_foot_forward", "any", ["foot forward", "stepping forward", "one foot in front of the other", "taking a step"]),
     "hand_on_ground": ("{s}_hand_on_ground", "any", [
         "hand on the floor", "touching the ground with the hand", "hands on the ground", "palms flat on the floor",
     ]),
     "arm_horizontal": ("{s}_arm_horizontal", "any", ["arm held level", "arm horizontal", "arm parallel to the floor"]),
+    "legs_crossed": ("{s}_leg_crossed", "any", [
+        "crossing the leg over the other", "crosses the leg over the other", "leg crossed over the other leg",
+    ]),
+    # understood, and not about the joints the posecodes measure: the gaze, the face, the manner
+    "not_about_the_pose": ("", "both", [
+        "looking forward", "looking straight ahead", "looking up front", "looking upfront", "eyes facing forward",
+        "the head facing forward", "smiling", "looking happy", "calmly", "slowly", "in a neutral way",
+    ]),
 }
 
 # modifier word -> {posecode: the posecode it becomes} ("{s}": either side)
@@ -159,7 +197,7 @@ MODIFIERS = {
     "spread": {"hands_shoulder_width": "hands_wide", "feet_shoulder_width": "feet_wide_apart"},
     "fully": {"{s}_knee_bent": "{s}_knee_fully_bent", "{s}_knee_right_angle": "{s}_knee_fully_bent",
               "{s}_hip_bent": "{s}_hip_right_angle"},
-    "deep": {"{s}_knee_bent": "{s}_knee_fully_bent"},
+    "deep": {"{s}_knee_bent": "{s}_knee_fully_bent", "bowing": "deep_bow"},
     "straight": {"{s}_knee_bent": "{s}_knee_straight", "{s}_elbow_bent": "{s}_elbow_straight",
                  "{s}_hip_bent": "{s}_hip_straight"},
     "high": {"{s}_hand_shoulder_height": "{s}_hand_above_head", "{s}_foot_raised": "{s}_leg_raised"},
@@ -228,7 +266,7 @@ class TextScore:
                 got = _match_clause(clause, min_similarity, margin, actions, allowed)
                 if got:
                     selected += got
-                elif not (actions and actions[-1].clause == clause):
+                elif got is None and not (actions and actions[-1].clause == clause):
                     unmatched.append(clause)
         for pid, clause in extra:
             selected.append(SelectedPosecode(pid, clause, "(rule)", 1.0, False, (pid,), "all", "rule"))
@@ -396,7 +434,9 @@ def _is_sided(name: str) -> bool:
 
 
 def _match_clause(clause: str, min_similarity: float, margin: float,
-                  actions: list[ActionMatch] | None = None, allowed: set[str] | None = None) -> list[SelectedPosecode]:
+                  actions: list[ActionMatch] | None = None, allowed: set[str] | None = None) -> list[SelectedPosecode] | None:
+    """The posecodes a clause asks for ([] when it is understood and asks for none), None when
+    nothing matches it."""
     text, side, negated = _neutral(clause)
     sims = _sims(text)
     if allowed is not None:
@@ -411,10 +451,10 @@ def _match_clause(clause: str, min_similarity: float, margin: float,
             ranked.insert(0, sided[0])
     best = ranked[0]
     if sims[best][0] < min_similarity:
-        return []
+        return None
     if best.startswith(ACTION):   # an action: its posecodes and touches, nothing else from this clause
         if negated:
-            return []
+            return None
         got = _action(best[len(ACTION):], clause, sims[best], side)
         if actions is not None and not any((a.action, a.side) == (got.action, got.side) for a in actions):
             actions.append(got)
@@ -425,6 +465,10 @@ def _match_clause(clause: str, min_similarity: float, margin: float,
         sim, phr = sims[name]
         if name != best and (sim < sims[best][0] - margin or sim < min_similarity):
             break
+        if not CONCEPTS[name][0]:   # understood, nothing to measure
+            if name == best:
+                return out
+            continue
         ids, mode, disp = _expand(name, side)
         if any(_modified(i, clause) != i for i in ids):
             ids = tuple(_modified(i, clause) for i in ids)
@@ -489,6 +533,16 @@ def _conflict(a: SelectedPosecode, b: SelectedPosecode) -> bool:
     return False
 
 
+def _overrides(a: SelectedPosecode, b: SelectedPosecode) -> bool:
+    """True when `b` is a posture one of whose parts `a` (not a posture) contradicts."""
+    if a is b or a.negated or b.negated:
+        return False
+    if any(pc.POSECODES[i].kind == "posture" for i in a.ids):
+        return False
+    parts = [t for i in b.ids if pc.POSECODES[i].kind == "posture" for t in pc.POSECODES[i].terms if isinstance(t, str)]
+    return any(pc.conflicts(i, t) for i in a.ids for t in parts)
+
+
 def _resolve(selected: list[SelectedPosecode]) -> list[SelectedPosecode]:
     """Drop duplicates and, of contradicting posecodes, keep the one matched most strongly."""
     keep: list[SelectedPosecode] = []
@@ -498,5 +552,8 @@ def _resolve(selected: list[SelectedPosecode]) -> list[SelectedPosecode]:
         if any(_conflict(sel, k) for k in keep):
             continue
         keep.append(sel)
+    # a statement about one joint overrides what a posture implies for it: "sits down and stretches
+    # out both legs" keeps the straight knees, not sitting's bent ones
+    keep = [k for k in keep if not any(_overrides(o, k) for o in keep)]
     order = {id(s): n for n, s in enumerate(selected)}
     return sorted(keep, key=lambda s: order[id(s)])
