@@ -8,6 +8,11 @@ prompts:
 include: [public]                 # optional: other suites' prompts first (their own defaults ignored)
 ```
 
+A suite over sentences that may not be shipped reads them at load time: `sentences: PATH` (a
+TSV with `id` and `text` columns; relative to the working directory, else to the repository
+root) and `sentence: ID/N` (the N-th sentence of clip ID) in place of a prompt's `text`. Without
+the file, loading it raises `SuiteUnavailable` (an `InteractError`): the suite is skipped.
+
 `config` is a preset name (`configs/NAME.yaml`), a YAML path, or a mapping `{preset: fast,
 candidates: 4, iters: 40, ...}` (OptimConfig keys over the preset; `iters` scales the stages).
 Sample `j` of a prompt has seed `defaults.seed + j` (or the prompt's own `seed` + j), so every
@@ -31,8 +36,12 @@ from interact.scene.load import PLACEMENT_KEYS
 
 SUITES_DIR = CONFIG_DIR / "suites"
 _DEFAULT_KEYS = {"body", "config", "seed", "samples"}
-_PROMPT_KEYS = {"scene", "placement", "text", "samples", "checks", "seed", "id", "tags"}
-_SUITE_KEYS = {"name", "description", "defaults", "prompts", "include", "kind"}
+_PROMPT_KEYS = {"scene", "placement", "text", "samples", "checks", "seed", "id", "tags", "sentence"}
+_SUITE_KEYS = {"name", "description", "defaults", "prompts", "include", "kind", "sentences"}
+
+
+class SuiteUnavailable(InteractError):
+    """The suite reads its sentences from a file that is not here."""
 KINDS = ("pose", "motion")   # `kind: motion`: prompts are motions (interact animate), checks interact.motion.checks
 
 
@@ -179,6 +188,8 @@ def load_suite(name_or_path) -> Suite:
         included += iraw["prompts"]
         text += itext
     raw["prompts"] = included + list(raw.get("prompts") or [])
+    if raw.get("sentences"):
+        _fill_sentences(raw, path)
     if not raw["prompts"]:
         raise InteractError(f"{path}: a suite is a mapping with a non-empty `prompts:` list "
                             "(see interact/eval/suite.py)")
@@ -220,6 +231,32 @@ def load_suite(name_or_path) -> Suite:
     return Suite(name=str(raw.get("name") or path.stem), path=str(path), defaults={**defaults, "seed": seed,
                  "samples": samples}, prompts=prompts, description=str(raw.get("description", "")),
                  digest=hashlib.sha256(text.encode()).hexdigest()[:12], kind=kind)
+
+
+def _fill_sentences(raw: dict, path: Path) -> None:
+    """Each prompt's `sentence: ID/N` becomes its `text`, read from the suite's `sentences` file."""
+    import csv
+
+    rel = Path(str(raw["sentences"]))
+    found = [q for q in (rel, path.resolve().parents[2] / rel) if q.is_file()]
+    if not found:
+        raise SuiteUnavailable(f"{path}: its sentences are read from {rel}, which is not here (the project's shared "
+                               "data); the suite is skipped")
+    by_id: dict[str, list[str]] = {}
+    with open(found[0], newline="") as f:
+        for row in csv.DictReader(f, delimiter="\t", quoting=csv.QUOTE_NONE):
+            by_id.setdefault(row["id"], []).append(row["text"])
+    for i, p in enumerate(raw["prompts"]):
+        if not isinstance(p, dict) or "sentence" not in p:
+            continue
+        ref = str(p["sentence"])
+        cid, _, n = ref.partition("/")
+        texts = by_id.get(cid, [])
+        if not n.isdigit() or int(n) >= len(texts):
+            raise InteractError(f"{path}: prompts[{i}]: sentence {ref!r} is not in {found[0]} (write ID/N: the N-th "
+                                f"sentence of clip ID; clip {cid!r} has {len(texts)})")
+        p["text"] = texts[int(n)]
+        p.setdefault("id", f"{cid}_{n}")
 
 
 def _read(path: Path) -> tuple[dict, str]:

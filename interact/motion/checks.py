@@ -9,14 +9,33 @@ Each check looks at the frames (joints, vertices, the scene), never at an object
     {check: lying, at: start}                                trunk horizontal on the first / last frame
     {check: relation, body_part: buttocks, object_part: bench.seat, within: 0.03, at: end}
     {check: rises, min: 0.5}                                 the pelvis ends this much higher than it starts
+    {check: moves, direction: backward, min: 0.5}            the pelvis's last-frame offset from its first, in
+                                                             the first frame's facing (forward/backward/left/
+                                                             right; `any`: the distance), within [min, max]
+    {check: turns, min: 150, max: 210}                       the facing's change first to last frame (degrees,
+                                                             + left), or its absolute value with `absolute: true`
+    {check: leans, direction: forward, min: 30}              the trunk leans this far from vertical on some frame
+    {check: rises_above, joint: left_ankle, over: right_knee, by: 0.0, count: 1}
+                                                             times a joint rises above another (at least
+                                                             `count`, at most `max`: `max: 0` never)
+    {check: lowers, joint: pelvis, by: 0.3}                  a joint drops this much below its first height on
+                                                             some frame
+    {check: lifts, joint: left_ankle, by: 0.1}               ... or rises this much above it
+    {check: ends, joint: right_wrist, below: right_shoulder, by: 0.1}   on the last frame, a joint lies this far
+                                                             below (or `above`) another
 
 Each returns {check, passed, value, detail}.
 """
 
 from __future__ import annotations
 
+import math
+
+import numpy as np
+
 from interact.errors import InteractError
 from interact.motion import metrics
+from interact.motion.keystates import J
 
 SPECS = {
     "steps_hold": {},
@@ -26,9 +45,19 @@ SPECS = {
     "lying": {"at": str},
     "relation": {"body_part": str, "object_part": str, "within": float, "at": str},
     "rises": {"min": float},
+    "moves": {"direction": str, "min": float, "max": float},
+    "turns": {"min": float, "max": float, "absolute": bool},
+    "leans": {"direction": str, "min": float},
+    "rises_above": {"joint": str, "over": str, "by": float, "count": int, "max": int},
+    "lowers": {"joint": str, "by": float},
+    "lifts": {"joint": str, "by": float},
+    "ends": {"joint": str, "below": str, "above": str, "by": float},
 }
 REQUIRED = {"metric": ("metric",), "path": ("shape",), "hand_peaks": ("count",), "lying": ("at",),
-            "relation": ("body_part", "object_part")}
+            "relation": ("body_part", "object_part"), "moves": ("direction",), "leans": ("direction", "min"),
+            "rises_above": ("joint", "over"), "lowers": ("joint", "by"), "lifts": ("joint", "by"),
+            "ends": ("joint",)}
+DIRECTIONS = ("forward", "backward", "left", "right", "any")
 
 
 def validate_motion_checks(checks: list) -> None:
@@ -42,6 +71,16 @@ def validate_motion_checks(checks: list) -> None:
         missing = [k for k in REQUIRED.get(c["check"], ()) if k not in c]
         if missing:
             raise InteractError(f"motion check {i} ({c['check']}): needs {', '.join(missing)}")
+        if c["check"] == "moves" and c["direction"] not in DIRECTIONS:
+            raise InteractError(f"motion check {i} (moves): direction must be one of {', '.join(DIRECTIONS)}")
+        if c["check"] == "leans" and c["direction"] not in ("forward", "backward"):
+            raise InteractError(f"motion check {i} (leans): direction must be forward or backward")
+        for key in ("joint", "over", "below", "above"):
+            if key in c and c[key] not in J:
+                raise InteractError(f"motion check {i} ({c['check']}): unknown joint {c[key]!r} (joints: pelvis, "
+                                    "head, left_wrist, right_knee, ...)")
+        if c["check"] == "ends" and ("below" in c) == ("above" in c):
+            raise InteractError(f"motion check {i} (ends): give one of `below` or `above`")
 
 
 def run_motion_checks(checks: list, motion) -> list[dict]:
@@ -114,6 +153,82 @@ def _rises(c, m):
     return _out(c, gain >= c["min"], round(gain, 3), f"pelvis rises {gain:.2f} m (want >= {c['min']})")
 
 
+def _frame_axes(joints: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The body's horizontal forward and left directions on one frame (unit, (2,) each)."""
+    left = (joints[J["left_hip"]] - joints[J["right_hip"]]) + (joints[J["left_shoulder"]] - joints[J["right_shoulder"]])
+    left = left[:2] / max(np.linalg.norm(left[:2]), 1e-9)
+    return np.array([left[1], -left[0]]), left
+
+
+def _facing(joints: np.ndarray) -> float:
+    f, _ = _frame_axes(joints)
+    return math.atan2(f[1], f[0])
+
+
+def _moves(c, m):
+    fwd, left = _frame_axes(m.joints[0])
+    d = m.joints[-1, 0, :2] - m.joints[0, 0, :2]
+    value = {"forward": d @ fwd, "backward": -(d @ fwd), "left": d @ left, "right": -(d @ left),
+             "any": np.linalg.norm(d)}[c["direction"]]
+    value = round(float(value), 3)
+    ok = value >= c.get("min", -math.inf) and value <= c.get("max", math.inf)
+    return _out(c, ok, value, f"pelvis moved {value:.2f} m {c['direction']} (want {c.get('min', '-inf')} .. "
+                              f"{c.get('max', 'inf')})")
+
+
+def _turns(c, m):
+    a = math.degrees(_facing(m.joints[-1]) - _facing(m.joints[0]))
+    a = (a + 180.0) % 360.0 - 180.0
+    if c.get("absolute"):
+        a = abs(a)
+    a = round(a, 1)
+    ok = a >= c.get("min", -math.inf) and a <= c.get("max", math.inf)
+    return _out(c, ok, a, f"facing turned {a:.0f} degrees (want {c.get('min', '-inf')} .. {c.get('max', 'inf')})")
+
+
+def _leans(c, m):
+    j = m.joints
+    up = j[:, J["neck"]] - j[:, J["pelvis"]]
+    up = up / np.linalg.norm(up, axis=1, keepdims=True)
+    fwd = np.stack([_frame_axes(f)[0] for f in j])
+    along = (up[:, :2] * fwd).sum(1) * (1 if c["direction"] == "forward" else -1)
+    angle = np.degrees(np.arctan2(along, up[:, 2]))
+    best = round(float(angle.max()), 1)
+    return _out(c, best >= c["min"], best, f"trunk leans {best:.0f} degrees {c['direction']} at most (want >= {c['min']})")
+
+
+def _rises_above(c, m):
+    d = m.joints[:, J[c["joint"]], 2] - m.joints[:, J[c["over"]], 2] - float(c.get("by", 0.0))
+    up = d > 0
+    n = int(up[0]) + int(np.sum(up[1:] & ~up[:-1]))
+    want, most = int(c.get("count", 1)), c.get("max")
+    ok = n >= want and (most is None or n <= int(most))
+    return _out(c, ok, n, f"{c['joint']} above {c['over']} {n} times (want {want} .. {'any' if most is None else most})")
+
+
+def _lowers(c, m):
+    z = m.joints[:, J[c["joint"]], 2]
+    drop = round(float(z[0] - z.min()), 3)
+    return _out(c, drop >= c["by"], drop, f"{c['joint']} drops {drop:.2f} m below its first height (want >= {c['by']})")
+
+
+def _lifts(c, m):
+    z = m.joints[:, J[c["joint"]], 2]
+    gain = round(float(z.max() - z[0]), 3)
+    return _out(c, gain >= c["by"], gain, f"{c['joint']} rises {gain:.2f} m above its first height (want >= {c['by']})")
+
+
+def _ends(c, m):
+    other = c.get("below") or c.get("above")
+    d = float(m.joints[-1, J[c["joint"]], 2] - m.joints[-1, J[other], 2])
+    by = float(c.get("by", 0.0))
+    ok = d < -by if "below" in c else d > by
+    rel = "below" if "below" in c else "above"
+    return _out(c, ok, round(d, 3), f"last frame: {c['joint']} {100 * d:+.0f} cm over {other} (want {rel} by "
+                                    f"{100 * by:.0f} cm)")
+
+
 _CHECKS = {"steps_hold": _steps_hold, "metric": _metric, "path": _path, "hand_peaks": _hand_peaks, "lying": _lying,
-           "relation": _relation, "rises": _rises}
+           "relation": _relation, "rises": _rises, "moves": _moves, "turns": _turns, "leans": _leans,
+           "rises_above": _rises_above, "lowers": _lowers, "lifts": _lifts, "ends": _ends}
 __all__ = ["run_motion_checks", "validate_motion_checks", "SPECS"]

@@ -61,9 +61,10 @@ def _smooth(x: np.ndarray) -> np.ndarray:
 
 def walk(k: Kinematics, fm, path: np.ndarray, entry: dict, fps: int, start_heading: float,
          final_feet: np.ndarray | None = None, final_heading: float | None = None,
-         hand_pose: dict | None = None, start_feet: np.ndarray | None = None) -> Walk:
+         hand_pose: dict | None = None, start_feet: np.ndarray | None = None, facing: float = 0.0) -> Walk:
     """Walk (run, climb) along `path` (M, 2). `start_feet`, `final_feet` (2, 2): where the left
-    and right ankles are at the start and must be at the end (the next key state's feet)."""
+    and right ankles are at the start and must be at the end (the next key state's feet);
+    `facing`: the body's heading less the path's (radians: pi walks backwards, -pi/2 steps left)."""
     L = k.leg_length
     speed = math.sqrt(entry.get("froude", 0.16) * G * L)
     pts, s = _resample(np.asarray(path, float))
@@ -74,7 +75,10 @@ def walk(k: Kinematics, fm, path: np.ndarray, entry: dict, fps: int, start_headi
     Ts = step / speed
     tangent = np.gradient(pts, axis=0) if len(pts) > 1 else np.array([[math.cos(start_heading), math.sin(start_heading)]])
     tangent /= np.maximum(np.linalg.norm(tangent, axis=1, keepdims=True), 1e-9)
-    normal = np.stack([-tangent[:, 1], tangent[:, 0]], 1)     # to the left of the path
+    if facing:    # the feet point (and the body faces) away from the path's direction
+        c, s_ = math.cos(facing), math.sin(facing)
+        tangent = np.stack([c * tangent[:, 0] - s_ * tangent[:, 1], s_ * tangent[:, 0] + c * tangent[:, 1]], 1)
+    normal = np.stack([-tangent[:, 1], tangent[:, 0]], 1)     # to the left of the body
     rest = k.joints(k.neutral())
     half_width = 0.5 * abs(rest[J["left_ankle"], 0] - rest[J["right_ankle"], 0])
     toe_fwd = float(rest[J["left_ankle"], 1] - rest[J["left_foot"], 1])   # the neutral body faces -Y

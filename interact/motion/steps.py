@@ -5,7 +5,12 @@ The sentence is cut at "then", "and", commas and semicolons; a piece that names 
 table joins the step before it ("waves the left hand and the right hand" stays one wave). Each
 step keeps its count ("four jumping jacks", "three times", "repeatedly"), side ("left hand"),
 the object it names (matched on the scene's object names and types, else through the public
-text parser), and a path shape ("clockwise circle", "straight line", "2 metres").
+text parser), a path shape ("clockwise circle", "straight line", "2 metres"), a direction
+("backwards", "to the left", "pushed from behind": forward), a goal ("goes back to the starting
+position", "comes back": where the motion began) and a length in steps ("takes two steps").
+"again" / "once more" repeats the step before; "back and forth" walks there and back.
+
+`read_clauses(text)` says, clause by clause, what each was read as and what was not understood.
 """
 
 from __future__ import annotations
@@ -22,12 +27,25 @@ from interact.errors import InteractError
 TABLE = Path(__file__).with_name("verbs.yaml")
 NUMBERS = {"one": 1, "once": 1, "a": 1, "an": 1, "two": 2, "twice": 2, "three": 3, "thrice": 3, "four": 4,
            "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9, "ten": 10}
-REPEATED = ("repeatedly", "several times", "a few times", "again and again", "over and over", "back and forth")
+REPEATED = ("repeatedly", "several times", "a few times", "again and again", "over and over", "multiple times",
+            "many times")
+FEW = {"a couple of": 2, "a couple": 2, "a few": 3, "some": 3, "several": 4, "a number of": 4}
+# words a clause may add to the step before it without a verb of its own ("... forward", "slowly",
+# "with the left foot first"): a clause of only these (and stopwords) is understood as a modifier
+MODIFIER_WORDS = frozenset("""forward forwards backward backwards back sideways left right straight ahead around round
+    circle circles clockwise counterclockwise anticlockwise counter slowly slow quickly quick fast faster slower fastly
+    normal normally medium speed pace pacing briskly carefully steadily gently calmly casually again once twice
+    more more another further other starting start starting with foot feet leg legs hand hands arm arms first then
+    after that afterwards finally line direction position starting place original initial way path same distance
+    meters metres meter metre steps step times time half quarter degrees angle small large big short long little
+    while doing in the a an of to his her its their with and on at from into by up down is are was be being it
+    this that there here himself herself itself slightly very really bit continues continue keeps keep still""".split())
 # words for object types that their type name does not cover
 ALIASES = {"bike": ("bicycle", "cycle"), "stairs": ("staircase", "steps", "stairway", "stair"),
            "floor": ("ground", "floor"), "sofa": ("couch", "settee"), "bed": ("mattress",),
            "piano_bench": ("stool",)}
 SEPARATORS = re.compile(r"\s*[;.]\s+|\s*,\s*(?:and\s+)?(?:then\s+)?|\s+and\s+then\s+|\s+then\s+|\s+and\s+|\s+before\s+")
+AGAIN = re.compile(r"^(?:(?:and|then)\s+)*(?:does it\s+|it\s+)?(?:again|once more|once again|one more time)$")
 SUBJECT = re.compile(r"^(?:the|a|an)\s+(?:person|man|woman|human|figure|guy|girl|boy|someone)\s+|^(?:he|she|they|someone|somebody)\s+")
 
 
@@ -58,10 +76,14 @@ class Step:
     shape: str | None = None   # "circle", "line", "in_place"
     clockwise: bool = True
     distance: float | None = None   # metres (line) or radius (circle)
+    direction: str | None = None    # locomotion: "backward", "left", "right" (the body keeps its facing)
+    goal: str | None = None         # locomotion: "start" (back where the motion began)
+    strides: int | None = None      # locomotion: its length in steps ("takes two steps")
+    degrees: float | None = None    # turn: how far (+ left, - right)
 
     def to_dict(self) -> dict:
         return {k: getattr(self, k) for k in ("text", "verb", "count", "side", "object", "start", "shape",
-                                              "clockwise", "distance")}
+                                              "clockwise", "distance", "direction", "goal", "strides", "degrees")}
 
 
 def _phrases() -> list[tuple[str, str]]:
@@ -87,12 +109,9 @@ def split_steps(text: str, scene=None) -> list[Step]:
     if not isinstance(text, str) or not text.strip():
         raise InteractError("the motion text is empty; say what the body does, e.g. --text 'walks to the bench "
                             "and sits down'")
-    clean = re.sub(r"\s+", " ", text.lower().strip()).rstrip(".!")
-    pieces = [p for p in SEPARATORS.split(clean) if p and p.strip()]
     groups: list[str] = []
-    for piece in pieces:
-        piece = SUBJECT.sub("", piece.strip())
-        if find_verbs(piece) or not groups:
+    for piece in _pieces(text):
+        if (find_verbs(piece) or not groups) and not AGAIN.match(piece):
             groups.append(piece)
         else:
             groups[-1] += " and " + piece
@@ -113,7 +132,21 @@ def split_steps(text: str, scene=None) -> list[Step]:
             alt = "in_place_jog" if verb in ("jog", "run") else None
             if alt:
                 s.verb, s.entry = alt, verb_table()[alt]
+        if s.entry["kind"] == "locomotion":
+            _way(s, g, rest, steps)
+        elif s.entry["kind"] == "turn":
+            s.degrees = _turn_degrees(g)
         steps.append(s)
+        if re.search(r"\band (?:again|once more|once again|one more time)$", g):   # "jumps and again"
+            steps.append(_copy(s))
+        if s.entry["kind"] == "locomotion" and re.search(r"\bback and forth\b|\bto and fro\b|\bforth and back\b", g):
+            s.direction, s.goal = None, None
+            back = _copy(s)
+            back.goal, back.strides, back.shape = "start", None, None
+            reps = max(1, s.count)
+            steps.append(back)
+            for _ in range(reps - 1):
+                steps += [_copy(s), _copy(back)]
     if not steps:
         known = ", ".join(sorted(verb_table()))
         raise InteractError(f"no motion verb in {text!r}; say what the body does with one of: {known}")
@@ -121,6 +154,86 @@ def split_steps(text: str, scene=None) -> list[Step]:
         if s.object is None and prev.object is not None and prev.object != "floor":
             s.object = prev.object
     return steps
+
+
+def _pieces(text: str) -> list[str]:
+    """The sentence's clauses, lower case, without a leading subject ("the person ...")."""
+    clean = re.sub(r"\s+", " ", text.lower().strip()).rstrip(".!")
+    return [SUBJECT.sub("", p.strip()) for p in SEPARATORS.split(clean) if p and p.strip()]
+
+
+def read_clauses(text: str) -> list[dict]:
+    """Each clause of a motion sentence and what it was read as: a step's verb, a modifier of the
+    step before ("slowly", "to the left"), a repetition ("again"), or not understood."""
+    out = []
+    for piece in _pieces(text):
+        verbs = find_verbs(piece)
+        if verbs:
+            read = "step: " + verbs[0][2]
+        elif AGAIN.match(piece):
+            read = "repeat the step before"
+        elif set(re.findall(r"[a-z]+", piece)) <= MODIFIER_WORDS | set(NUMBERS):
+            read = "modifier of the step before"
+        else:
+            read = None
+        out.append({"clause": piece, "read_as": read, "understood": read is not None})
+    return out
+
+
+def _copy(s: Step) -> Step:
+    from dataclasses import replace
+
+    return replace(s)
+
+
+def _way(s: Step, text: str, rest: str, before: list[Step]) -> None:
+    """A locomotion step's direction, goal and length in steps."""
+    if s.entry.get("push"):
+        m = re.search(r"\bfrom (?:the |his |her |its )?(behind|back|front|left|right)\b", rest)
+        pushed = {"behind": None, "back": None, "front": "backward", "left": "right", "right": "left"}
+        if m:
+            s.direction = pushed[m.group(1)]
+        elif re.search(r"\bback(?:wards?)?\b", rest):
+            s.direction = "backward"
+        else:
+            m = re.search(r"\bto (?:the |his |her |its )?(left|right)\b|\b(left|right)wards?\b", rest)
+            s.direction = (m.group(1) or m.group(2)) if m else None
+    elif re.search(r"\bbackwards?\b|\bin reverse\b|\breversing\b", text) or (
+            re.search(r"\bback\b", text) and re.search(r"\bsteps?\b|\bstepping\b", text)
+            and not re.search(r"\bback to\b", text)):
+        s.direction = "backward"
+    elif re.search(r"\bback\b|\breturns?\b|\breturning\b|\bstart(?:ing)? (?:position|point|place)\b", text) and (
+            before or re.search(r"\bback to\b|\bstart", text)):
+        s.goal = "start"
+    else:
+        m = re.search(r"\bsideways(?: to the (left|right))?\b|\bto (?:the |his |her |its )?(left|right)\b"
+                      r"|\b(left|right)wards?\b|^(?:[a-z]+ ){1,3}?(left|right)\b(?! (?:foot|leg|hand|arm|knee))", rest.strip())
+        if m and not re.search(r"\bstarting with\b|\bcircle\b|\bturn", text):
+            s.direction = next((g for g in m.groups() if g), "left")
+    m = re.search(r"\b(\d+|" + "|".join(NUMBERS) + "|" + "|".join(FEW) + r")\s+(?:more |other |further |small |big |"
+                  r"large |short |long |quick |slow )?(?:steps?|strides?|paces?)\b", text)
+    if m:
+        w = m.group(1)
+        s.strides = int(w) if w.isdigit() else NUMBERS.get(w) or FEW.get(w)
+    elif re.search(r"\b(?:a|one) step\b", text):
+        s.strides = 1
+    if s.direction and s.shape == "line" and not s.distance:
+        s.shape = None
+
+
+def _turn_degrees(text: str) -> float:
+    """How far a turn goes: "around" 180, "to the left" +90, "right" -90, "90 degrees", "a quarter turn"."""
+    m = re.search(r"(\d+)\s*(?:degrees?|°)", text)
+    sign = -1.0 if re.search(r"\bright\b|\bclockwise\b", text) and not re.search(r"counter|anti", text) else 1.0
+    if m:
+        return sign * float(m.group(1))
+    if re.search(r"\bquarter\b", text):
+        return sign * 90.0
+    if re.search(r"\bhalf\b|\baround\b|\bround\b", text):
+        return 180.0
+    if re.search(r"\bleft\b|\bright\b", text):
+        return sign * 90.0
+    return 180.0
 
 
 def _count(text: str, entry: dict) -> int:
@@ -134,6 +247,9 @@ def _count(text: str, entry: dict) -> int:
             return max(1, min(n, 50))
     if re.search(r"\btwice\b", text):
         return 2
+    m = re.search(r"\b(\d+|" + "|".join(NUMBERS) + r")\s+times\b", text)
+    if m:
+        return max(1, min(int(m.group(1)) if m.group(1).isdigit() else NUMBERS[m.group(1)], 50))
     if any(r in text for r in REPEATED):
         return max(int(entry.get("count", 1)), 4)
     return int(entry.get("count", 1))

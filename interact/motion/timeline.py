@@ -5,7 +5,6 @@ with what the trajectory optimiser must hold (feet targets, planted flags, pinne
 from __future__ import annotations
 
 import math
-import re
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -225,6 +224,7 @@ class Planner:
 
     def build(self, steps) -> Timeline:
         self.state = self.start_state(steps[0])
+        self.origin = feet_xy(self.k, self.state.params)     # where "goes back to the start" goes
         start, end = self.tl.hold(self.state, 0.5, pin=4.0)
         self.tl.segments.append(Segment(-1, "start", "hold", start, end, self.state.label,
                                         keys=[(end - 1, None, self.state)]))
@@ -284,10 +284,29 @@ class Planner:
         xy0 = feet_xy(self.k, cur)
         final_feet, final_h = None, None
         shape = step.shape
-        if shape == "circle":
+        # "walks backwards", "a step to the left": the path goes that way, the body keeps its facing
+        offset = {"backward": math.pi, "left": math.pi / 2, "right": -math.pi / 2}.get(step.direction, 0.0)
+        entry = dict(step.entry)
+        if step.direction in ("left", "right"):      # side steps: short, so the feet never cross
+            entry["step"] = min(float(entry.get("step", 0.72)), 0.3)
+        strides = step.strides or entry.get("strides")
+        distance = step.distance
+        if distance is None and strides and (step.strides or (shape is None and step.object is None)):
+            distance = strides * float(entry.get("step", 0.72)) * self.k.leg_length
+        if step.goal == "start":
+            away = self.origin - xy0
+            if np.linalg.norm(away) < 0.3:       # already there
+                return
+            back = math.atan2(away[1], away[0])
+            if abs((back - h0 + math.pi) % (2 * math.pi) - math.pi) > math.radians(100):   # turn round first
+                self.turn(i, step, math.degrees((back - h0 + math.pi) % (2 * math.pi) - math.pi))
+                cur = self.tl.last()
+                h0, xy0 = heading(self.k.joints(cur)), feet_xy(self.k, cur)
+            route = path.plan(self.fm, xy0, self.origin)
+        elif shape == "circle":
             route = path.circle(self.fm, xy0, h0, step.clockwise, step.distance)
         elif shape == "line" or (step.object is None and shape is None):
-            route = path.line(self.fm, xy0, h0, step.distance)
+            route = path.line(self.fm, xy0, h0 + offset, distance)
         else:
             goal = None
             if nxt is not None and nxt.entry["kind"] == "state" and nxt.object == step.object:
@@ -307,15 +326,16 @@ class Planner:
         if _length(route) < 0.15:          # already there
             return
         hands = {key: cur[key] for key in ("left_hand_pose", "right_hand_pose") if key in cur}
-        w = gait.walk(self.k, self.fm, route, step.entry, self.fps, h0, final_feet, final_h, hands,
-                      start_feet=self.tl.last_feet()[1])
+        w = gait.walk(self.k, self.fm, route, entry, self.fps, h0, final_feet, final_h, hands,
+                      start_feet=self.tl.last_feet()[1], facing=-offset)
         # begin from the current body exactly: blend the first frames from it
         start, end = self.tl.add(w.frames, w.planted, w.ankle, w.toe)
         seg = Segment(i, step.verb, "locomotion", start, end, step.text, path=route,
                       info={"cadence_steps_per_min": round(w.cadence, 1), "speed_m_s": round(w.speed, 3),
                             "step_length_m": round(w.step_length, 3), "path_length_m": round(_length(route), 3),
                             "shape": shape, "clockwise": step.clockwise if shape == "circle" else None,
-                            "goal_object": step.object})
+                            "goal_object": step.object, "direction": step.direction or "forward",
+                            "goal": step.goal})
         self.tl.segments.append(seg)
         self._blend_in(start, cur)
         last = self.tl.last()
@@ -528,14 +548,11 @@ class Planner:
         p["transl"][2] += support - min(v[soles, 2].min(), v[:, 2].min())
         return p
 
-    def turn(self, i: int, step) -> None:
+    def turn(self, i: int, step, degrees: float | None = None) -> None:
         cur = self.tl.last()
         h0 = heading(self.k.joints(cur))
-        turn = math.pi
-        if re.search(r"\bleft\b", step.text):
-            turn = math.pi / 2
-        elif re.search(r"\bright\b", step.text):
-            turn = -math.pi / 2
+        degrees = degrees if degrees is not None else getattr(step, "degrees", None)
+        turn = math.pi if degrees is None else math.radians(degrees)
         xy0 = feet_xy(self.k, cur)
         f = np.array([math.cos(h0 + turn), math.sin(h0 + turn)])
         route = np.stack([xy0, xy0 + 0.15 * f])

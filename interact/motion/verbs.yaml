@@ -14,19 +14,43 @@
 #            hold (seconds), together (two joints that meet), reach ([joint, metres]: down to this height
 #            over the floor), checks ([joint, above|below, joint, metres]).
 # seconds:   time for the step (a cycle: per repetition).
+# strides:   a locomotion's length in steps when the sentence gives none (a walk is several strides).
+# push:      the verb is something done to the body ("gets pushed from behind"): it stumbles the way
+#            the push goes.
 walk:
-  phrases: [walk, walks, walking, walked, stroll, strolls, strolling, go to, goes to, going to, heads to, heading to,
-            moves to, moving to, approach, approaches, paces, pace, steps forward]
+  phrases: [walk, walks, walking, walked, walkes, stroll, strolls, strolling, go to, goes to, going to, heads to,
+            heading to, moves to, moving to, approach, approaches, paces, pace, steps forward, step, steps, stepping,
+            stepped, takes a step, goes forward, go forward, goes forwards, goes straight, goes backward, goes backwards,
+            goes back, go back, goes sideways, goes left, goes right, goes in a, goes around, goes four, moves forward,
+            moves forwards, moving forward, moves backward, moves backwards, moves back, moves sideways, moves in a,
+            moves left, moves right, comes back, come back, coming back, returns, return, returning, marches, march,
+            marching, shuffles, tiptoes, sneaks, limps, limping]
   kind: locomotion
   froude: 0.16
   step: 0.72
+  strides: 4
+stumble:
+  phrases: [stumble, stumbles, stumbling, stumbled, staggers, stagger, staggering, trips, tripping, gets pushed, get pushed,
+            is pushed, is being pushed, being pushed, pushed, gets shoved, is shoved, shoved, gets bumped, is bumped]
+  kind: locomotion
+  froude: 0.3
+  step: 0.55
+  strides: 2
+  push: true
+stop:
+  phrases: [stop, stops, stopped, stopping, stands still, stand still, standing still, halts, halt, waits, wait,
+            waiting, pauses, pause, remains standing, stays, recovers, recover, regains balance, regains his balance,
+            regains her balance, keeps balance, catches himself, catches herself]
+  kind: state
+  prompt: standing
+  seconds: 0.8
 run:
-  phrases: [run, runs, running, ran, sprint, sprints, sprinting, dash, dashes]
+  phrases: [run, runs, running, ran, sprint, sprints, sprinting, dash, dashes, rushes, hurries]
   kind: locomotion
   froude: 0.9
   step: 1.25
 jog:
-  phrases: [jog, jogs, jogging, jogged, trot, trots]
+  phrases: [jog, jogs, jogging, jogged, joggs, trot, trots]
   kind: locomotion
   froude: 0.45
   step: 1.0
@@ -38,13 +62,14 @@ in_place_jog:
   count: 4
   keys:
     - {pose: {left_hip: [-55, 0, 0], left_knee: [80, 0, 0], both_shoulder: [0, 0, -65], left_elbow: [0, -70, 0],
-              right_elbow: [0, 70, 0], right_shoulder: [0, -25, -65]}, planted: [right],
+              right_elbow: [0, 70, 0], right_shoulder: [0, -25, 65]}, planted: [right],
        checks: [[left_knee, above, right_knee, 0.1]]}
     - {pose: {right_hip: [-55, 0, 0], right_knee: [80, 0, 0], both_shoulder: [0, 0, -65], left_elbow: [0, -70, 0],
               right_elbow: [0, 70, 0], left_shoulder: [0, 25, -65]}, planted: [left],
        checks: [[right_knee, above, left_knee, 0.1]]}
 turn:
-  phrases: [turn around, turns around, turning around, turn, turns, turning, spin, spins, rotates]
+  phrases: [turn around, turns around, turning around, turn, turns, turning, turned, spin, spins, spinning, rotates,
+            rotate, rotating, turns on the spot, turns round, turn round]
   kind: turn
   seconds: 1.2
 sit_down:
@@ -67,12 +92,16 @@ lie_down:
   default_object: [lie, lying]
   seconds: 2.0
 kneel_down:
-  phrases: [kneel down, kneels down, kneeling down, knelt down, kneel, kneels, kneeling, knelt]
+  phrases: [kneel down, kneels down, kneeling down, knelt down, kneel, kneels, kneeling, knelt, on his knees,
+            on her knees, on its knees, on their knees, on the knees, to his knees, to her knees, to its knees,
+            to the knees, on one knee, on his knee, on her knee]
   kind: state
   prompt: kneeling on the floor
   seconds: 1.4
 squat:
-  phrases: [squat down, squats down, squat, squats, squatting, crouch, crouches, crouching, crouched]
+  phrases: [squat down, squats down, squat, squats, squatting, squatted, squad, squads, crouch, crouches, crouching,
+            crouched, knee bends, knee bend, bends his knees, bends her knees, bends the knees, bending the knees,
+            goes down into a squat]
   kind: state
   prompt: squatting
   seconds: 1.2
@@ -110,11 +139,11 @@ pick_up:
   count: 1
   keys:
     - {pose: {spine1: [45, 0, 0], spine2: [25, 0, 0], spine3: [15, 0, 0], both_hip: [-55, 0, 0], both_knee: [55, 0, 0],
-              both_ankle: [15, 0, 0], both_shoulder: [0, 0, -75], right_shoulder: [0, 40, -80], right_elbow: [0, 5, 0]},
+              both_ankle: [15, 0, 0], both_shoulder: [0, 0, -75], right_shoulder: [0, 40, 80], right_elbow: [0, 5, 0]},
        planted: [left, right], hold: 0.4, reach: [right_wrist, 0.12],
        checks: [[right_wrist, below, right_knee, 0.0]]}
 jump:
-  phrases: [jump, jumps, jumping, hops, hop, hopping, leaps, leap, leaping]
+  phrases: [jump, jumps, jumping, jumped, hops, hop, hopping, hopped, leaps, leap, leaping, leaped, skips, skip]
   kind: cycle
   seconds: 1.1
   count: 1
@@ -151,9 +180,11 @@ wave:
   count: 4
   keys:
     - {pose: {left_collar: [0, 0, 25], left_shoulder: [0, 0, 95], left_elbow: [0, -15, 0], left_wrist: [0, 0, 25],
-              right_shoulder: [0, 0, -65]}, planted: [left, right], checks: [[left_wrist, above, head, 0.05]]}
+              right_shoulder: [0, 0, 65]}, planted: [left, right],
+       checks: [[left_wrist, above, head, 0.05], [right_wrist, below, right_shoulder, 0.1]]}
     - {pose: {left_collar: [0, 0, 25], left_shoulder: [0, 0, 60], left_elbow: [0, -35, 0], left_wrist: [0, 0, -25],
-              right_shoulder: [0, 0, -65]}, planted: [left, right], checks: [[left_wrist, above, head, 0.05]]}
+              right_shoulder: [0, 0, 65]}, planted: [left, right],
+       checks: [[left_wrist, above, head, 0.05], [right_wrist, below, right_shoulder, 0.1]]}
 clap:
   phrases: [claps, clap, clapping, clapped, applauds, applaud]
   kind: cycle
@@ -162,3 +193,62 @@ clap:
   keys:
     - {pose: {both_shoulder: [0, -70, -25], both_elbow: [0, -45, 0]}, planted: [left, right]}
     - {pose: {both_shoulder: [0, -80, -15], both_elbow: [0, -25, 0]}, planted: [left, right], together: [left_wrist, right_wrist]}
+bow:
+  phrases: [bow, bows, bowing, bowed, takes a bow, take a bow, bends forward, bends forwards, bending forward, bent forward,
+            leans forward, leaning forward, bends over, bend over, bending over, bends his upper body, bends the upper body,
+            curtsies, nods]
+  kind: cycle
+  seconds: 1.8
+  count: 1
+  keys:
+    - {pose: {spine1: [30, 0, 0], spine2: [15, 0, 0], spine3: [10, 0, 0], neck: [10, 0, 0], both_shoulder: [0, 0, -75]},
+       planted: [left, right], hold: 0.5, checks: [[head, below, pelvis, -0.5]]}
+kick:
+  phrases: [kick, kicks, kicking, kicked]
+  kind: cycle
+  side: right
+  seconds: 1.0
+  count: 1
+  keys:
+    - {pose: {left_hip: [-25, 0, 0], left_knee: [70, 0, 0], both_shoulder: [0, 0, -65]}, planted: [right]}
+    - {pose: {left_hip: [-75, 0, 0], left_knee: [5, 0, 0], left_ankle: [-10, 0, 0], both_shoulder: [0, 0, -60]},
+       planted: [right], checks: [[left_ankle, above, right_knee, 0.0]]}
+throw:
+  phrases: [throw, throws, throwing, threw, tosses, toss, tossing, hurls, pitches]
+  kind: cycle
+  side: right
+  seconds: 0.9
+  count: 1
+  keys:
+    - {pose: {left_collar: [0, 0, 20], left_shoulder: [0, 30, 80], left_elbow: [0, -90, 0], right_shoulder: [0, 0, 65]},
+       planted: [left, right], checks: [[left_wrist, above, left_shoulder, 0.1]]}
+    - {pose: {left_shoulder: [0, -80, 10], left_elbow: [0, -10, 0], spine2: [10, 0, 0], right_shoulder: [0, 0, 65]},
+       planted: [left, right]}
+dance:
+  phrases: [dance, dances, dancing, danced, waltzes, waltz, waltzing, sways, swaying, grooves]
+  kind: cycle
+  seconds: 0.8
+  count: 4
+  keys:
+    - {pose: {both_shoulder: [0, -20, -30], both_elbow: [0, -60, 0], spine1: [0, 0, 8], left_hip: [0, 0, 10]},
+       lift: 0.04, planted: [left, right]}
+    - {pose: {both_shoulder: [0, -20, -30], both_elbow: [0, -60, 0], spine1: [0, 0, -8], right_hip: [0, 0, -10]},
+       lift: 0.04, planted: [left, right]}
+crawl:
+  phrases: [crawl, crawls, crawling, crawled, on all fours, on hands and knees, on his hands and knees]
+  kind: state
+  prompt: on all fours
+  seconds: 2.0
+balance:
+  phrases: [balances on one leg, balancing on one leg, stands on one leg, standing on one leg, on one leg,
+            balances on one foot, stands on one foot, balances on the left leg, balances on the right leg]
+  kind: state
+  prompt: standing on one leg
+  seconds: 1.2
+raise_arms:
+  phrases: [raises his arms, raises her arms, raises both arms, raises the arms, raise his arms, lifts his arms,
+            lifts her arms, lifts both arms, raises his hands, raises her hands, raises both hands, puts his hands up,
+            puts her hands up, hands up, arms up, stretches his arms up, stretches her arms up]
+  kind: state
+  prompt: standing with both arms raised above the head
+  seconds: 1.0
