@@ -47,6 +47,11 @@ ALIASES = {"bike": ("bicycle", "cycle"), "stairs": ("staircase", "steps", "stair
 SEPARATORS = re.compile(r"\s*[;.]\s+|\s*,\s*(?:and\s+)?(?:then\s+)?|\s+and\s+then\s+|\s+then\s+|\s+and\s+|\s+before\s+")
 AGAIN = re.compile(r"^(?:(?:and|then)\s+)*(?:does it\s+|it\s+)?(?:again|once more|once again|one more time)$")
 SUBJECT = re.compile(r"^(?:the|a|an)\s+(?:person|man|woman|human|figure|guy|girl|boy|someone)\s+|^(?:he|she|they|someone|somebody)\s+")
+# "a kneeling person stands up": the participle before the subject is the state the motion starts in
+STARTING = re.compile(r"^(?:the|a|an)\s+([a-z]+ing)\s+(?:person|man|woman|human|figure|guy|girl|boy|subject)\s+")
+# "a step to the left and then one to the right": a clause with no verb but a direction repeats the verb before
+ELLIPSIS = re.compile(r"^(?:(?:and|then)\s+)*(?:one|another(?: one)?|once more|again)?\s*(?:step\s+)?"
+                      r"(?:to (?:the |his |her |its )?(?:left|right)|back(?:wards?)?|forwards?|sideways)\b")
 
 
 @lru_cache(maxsize=1)
@@ -110,8 +115,18 @@ def split_steps(text: str, scene=None) -> list[Step]:
         raise InteractError("the motion text is empty; say what the body does, e.g. --text 'walks to the bench "
                             "and sits down'")
     groups: list[str] = []
-    for piece in _pieces(text):
-        if (find_verbs(piece) or not groups) and not AGAIN.match(piece):
+    start_state = None
+    m = STARTING.match(re.sub(r"\s+", " ", text.lower().strip()))
+    if m and find_verbs(m.group(1)):
+        start_state = find_verbs(m.group(1))[0][2]
+    for n, piece in enumerate(_pieces(text)):
+        if n == 0 and m:
+            piece = piece[len(m.group(0)):] if piece.startswith(m.group(0)) else STARTING.sub("", piece)
+        verbs = find_verbs(piece)
+        if groups and not verbs and ELLIPSIS.match(piece) and find_verbs(groups[-1]):
+            a, b, _ = find_verbs(groups[-1])[0]
+            groups.append(groups[-1][a:b] + " " + piece)
+        elif (verbs or not groups) and not AGAIN.match(piece):
             groups.append(piece)
         else:
             groups[-1] += " and " + piece
@@ -147,6 +162,8 @@ def split_steps(text: str, scene=None) -> list[Step]:
             steps.append(back)
             for _ in range(reps - 1):
                 steps += [_copy(s), _copy(back)]
+    if steps and start_state and steps[0].start is None and start_state != "stand_up":
+        steps[0].start = start_state
     if not steps:
         known = ", ".join(sorted(verb_table()))
         raise InteractError(f"no motion verb in {text!r}; say what the body does with one of: {known}")
@@ -159,7 +176,7 @@ def split_steps(text: str, scene=None) -> list[Step]:
 def _pieces(text: str) -> list[str]:
     """The sentence's clauses, lower case, without a leading subject ("the person ...")."""
     clean = re.sub(r"\s+", " ", text.lower().strip()).rstrip(".!")
-    return [SUBJECT.sub("", p.strip()) for p in SEPARATORS.split(clean) if p and p.strip()]
+    return [SUBJECT.sub("", STARTING.sub("", p.strip())) for p in SEPARATORS.split(clean) if p and p.strip()]
 
 
 def read_clauses(text: str) -> list[dict]:
@@ -170,7 +187,7 @@ def read_clauses(text: str) -> list[dict]:
         verbs = find_verbs(piece)
         if verbs:
             read = "step: " + verbs[0][2]
-        elif AGAIN.match(piece):
+        elif AGAIN.match(piece) or ELLIPSIS.match(piece) and out and out[-1]["understood"]:
             read = "repeat the step before"
         elif set(re.findall(r"[a-z]+", piece)) <= MODIFIER_WORDS | set(NUMBERS):
             read = "modifier of the step before"
@@ -195,6 +212,8 @@ def _way(s: Step, text: str, rest: str, before: list[Step]) -> None:
             s.direction = pushed[m.group(1)]
         elif re.search(r"\bback(?:wards?)?\b", rest):
             s.direction = "backward"
+        elif re.search(r"\bsideways\b", rest):
+            s.direction = "left"
         else:
             m = re.search(r"\bto (?:the |his |her |its )?(left|right)\b|\b(left|right)wards?\b", rest)
             s.direction = (m.group(1) or m.group(2)) if m else None
@@ -247,6 +266,8 @@ def _count(text: str, entry: dict) -> int:
             return max(1, min(n, 50))
     if re.search(r"\btwice\b", text):
         return 2
+    if re.search(r"\bonce\b(?! (?:more|again))", text) or re.search(r"\b(?:one|a single) time\b", text):
+        return 1
     m = re.search(r"\b(\d+|" + "|".join(NUMBERS) + r")\s+times\b", text)
     if m:
         return max(1, min(int(m.group(1)) if m.group(1).isdigit() else NUMBERS[m.group(1)], 50))
@@ -301,7 +322,7 @@ def _start(text: str, later: list) -> str | None:
 
 
 def _shape(text: str) -> tuple[str | None, bool, float | None]:
-    clockwise = not re.search(r"\b(?:counter|anti)[- ]?clockwise\b", text)
+    clockwise = not re.search(r"\b(?:counter|anti)[- ]?clockwise\b|\bto (?:the |its |his |her )?left\b|\bleftwards?\b", text)
     dist = None
     m = re.search(r"(\d+(?:\.\d+)?)\s*(?:m\b|metres?|meters?)", text)
     if m:

@@ -114,7 +114,8 @@ step_onto:
   seconds: 1.4
 climb:
   phrases: [climb up, climbs up, climbing up, climb, climbs, climbing, go up, goes up, walks up, walk up, ascend,
-            ascends, ascending]
+            ascends, ascending, walks upstairs, walk upstairs, walking upstairs, goes upstairs, go upstairs, going upstairs,
+            runs upstairs, climbs upstairs]
   kind: locomotion
   froude: 0.1
   step: 0.62
@@ -251,4 +252,12 @@ raise_arms:
             puts her hands up, hands up, arms up, stretches his arms up, stretches her arms up]
   kind: state
   prompt: standing with both arms raised above the head
+  seconds: 1.0
+lower_arms:
+  phrases: [lowers his arms, lowers her arms, lowers the arms, lowers both arms, lowers them, lowers his hands,
+            lowers her hands, moves them back down, moves them down, puts them down, puts them back down, brings them down,
+            brings them back down, takes them down, lets them sink, lets them fall, drops his arms, drops her arms,
+            puts his arms down, puts her arms down, arms down]
+  kind: state
+  prompt: standing
   seconds: 1.0
