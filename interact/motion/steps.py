@@ -39,7 +39,10 @@ MODIFIER_WORDS = frozenset("""forward forwards backward backwards back sideways 
     after that afterwards finally line direction position starting place original initial way path same distance
     meters metres meter metre steps step times time half quarter degrees angle small large big short long little
     while doing in the a an of to his her its their with and on at from into by up down is are was be being it
-    this that there here himself herself itself slightly very really bit continues continue keeps keep still""".split())
+    this that there here himself herself itself slightly very really bit continues continue keeps keep still forth fro
+    slows slowing decelerates decelerating accelerates accelerating speeds speeding gets becomes ends ending where
+    started radius approximately approximatly about roughly around m cm centimeters centimetres full whole
+    opposite original origin firmly abruptly suddenly briefly shortly moment for over flat ground floor""".split())
 # words for object types that their type name does not cover
 ALIASES = {"bike": ("bicycle", "cycle"), "stairs": ("staircase", "steps", "stairway", "stair"),
            "floor": ("ground", "floor"), "sofa": ("couch", "settee"), "bed": ("mattress",),
@@ -91,22 +94,26 @@ class Step:
                                               "clockwise", "distance", "direction", "goal", "strides", "degrees")}
 
 
-def _phrases() -> list[tuple[str, str]]:
+def _phrases(key: str = "phrases") -> list[tuple[str, str]]:
     """(phrase, verb) pairs, longest phrase first."""
-    pairs = [(p.lower(), v) for v, e in verb_table().items() for p in e.get("phrases", [])]
+    pairs = [(p.lower(), v) for v, e in verb_table().items() for p in e.get(key, [])]
     return sorted(pairs, key=lambda pv: -len(pv[0]))
 
 
 def find_verbs(text: str) -> list[tuple[int, int, str]]:
-    """Non-overlapping verb mentions (start, end, verb) in `text`, in order."""
-    found, taken = [], []
-    for phrase, verb in _phrases():
-        for m in re.finditer(rf"\b{re.escape(phrase)}\b", text):
-            if any(m.start() < e and s < m.end() for s, e in taken):
-                continue
-            taken.append((m.start(), m.end()))
-            found.append((m.start(), m.end(), verb))
-    return sorted(found)
+    """Non-overlapping verb mentions (start, end, verb) in `text`, in order; a table's `weak`
+    words count only where the text names no other verb."""
+    for key in ("phrases", "weak"):
+        found, taken = [], []
+        for phrase, verb in _phrases(key):
+            for m in re.finditer(rf"\b{re.escape(phrase)}\b", text):
+                if any(m.start() < e and s < m.end() for s, e in taken):
+                    continue
+                taken.append((m.start(), m.end()))
+                found.append((m.start(), m.end(), verb))
+        if found:
+            return sorted(found)
+    return []
 
 
 def split_steps(text: str, scene=None) -> list[Step]:
@@ -154,7 +161,7 @@ def split_steps(text: str, scene=None) -> list[Step]:
         steps.append(s)
         if re.search(r"\band (?:again|once more|once again|one more time)$", g):   # "jumps and again"
             steps.append(_copy(s))
-        if s.entry["kind"] == "locomotion" and re.search(r"\bback and forth\b|\bto and fro\b|\bforth and back\b", g):
+        if s.entry["kind"] == "locomotion" and re.search(r"\bback.and.forth\b|\bto.and.fro\b|\bforth.and.back\b", g):
             s.direction, s.goal = None, None
             back = _copy(s)
             back.goal, back.strides, back.shape = "start", None, None
@@ -176,6 +183,7 @@ def split_steps(text: str, scene=None) -> list[Step]:
 def _pieces(text: str) -> list[str]:
     """The sentence's clauses, lower case, without a leading subject ("the person ...")."""
     clean = re.sub(r"\s+", " ", text.lower().strip()).rstrip(".!")
+    clean = re.sub(r"\b(back) and (forth)\b|\b(forth) and (back)\b|\b(to) and (fro)\b", r"\1\3\5-and-\2\4\6", clean)
     return [SUBJECT.sub("", STARTING.sub("", p.strip())) for p in SEPARATORS.split(clean) if p and p.strip()]
 
 
@@ -217,7 +225,7 @@ def _way(s: Step, text: str, rest: str, before: list[Step]) -> None:
         else:
             m = re.search(r"\bto (?:the |his |her |its )?(left|right)\b|\b(left|right)wards?\b", rest)
             s.direction = (m.group(1) or m.group(2)) if m else None
-    elif re.search(r"\bbackwards?\b|\bin reverse\b|\breversing\b", text) or (
+    elif re.search(r"\bbackwards?\b|\bin reverse\b|\breversing\b|\bback(?:s|ing) (?:off|away)\b|\bretreat", text) or (
             re.search(r"\bback\b", text) and re.search(r"\bsteps?\b|\bstepping\b", text)
             and not re.search(r"\bback to\b", text)):
         s.direction = "backward"

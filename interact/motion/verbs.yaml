@@ -1,6 +1,8 @@
 # The motion verb table: what each verb looks like, as data (like the pose action table).
 #
 # phrases:   words that name the verb in a step (matched on whole words, longest first).
+# weak:      words that name the verb only when the clause names no other ("goes two steps" walks,
+#            "goes down on his knees" kneels).
 # kind:      locomotion (a path on the floor: stride and cadence from the leg length),
 #            state      (the step ends in a key state optimised with the pose optimiser; `prompt`
 #                        is its text, `{object}` the object the step names or `default_object`),
@@ -24,13 +26,17 @@ walk:
             goes back, go back, goes sideways, goes left, goes right, goes in a, goes around, goes four, moves forward,
             moves forwards, moving forward, moves backward, moves backwards, moves back, moves sideways, moves in a,
             moves left, moves right, comes back, come back, coming back, returns, return, returning, marches, march,
-            marching, shuffles, tiptoes, sneaks, limps, limping]
+            marching, shuffles, shuffling, tiptoes, sneaks, limps, limping, sidestep, sidesteps, side step, side steps,
+            backs off, backing off, backs away, backing away, retreats, retreating, makes a step, makes two steps,
+            strides, striding, wanders, walk, makes a few steps, does a step, does two steps]
+  weak: [goes, go, going, moves, move, moving, carries, carrying, makes, proceeds, continues, comes, travels, passes]
   kind: locomotion
   froude: 0.16
   step: 0.72
   strides: 4
 stumble:
-  phrases: [stumble, stumbles, stumbling, stumbled, staggers, stagger, staggering, trips, tripping, gets pushed, get pushed,
+  phrases: [stumble, stumbles, stumbling, stumbled, staggers, stagger, staggering, trips, tripping, tumbles, tumbling,
+            gets pushed, get pushed, gets a push, receives a push, gets a slight push, receives a slight push, gets punched,
             is pushed, is being pushed, being pushed, pushed, gets shoved, is shoved, shoved, gets bumped, is bumped]
   kind: locomotion
   froude: 0.3
@@ -40,7 +46,9 @@ stumble:
 stop:
   phrases: [stop, stops, stopped, stopping, stands still, stand still, standing still, halts, halt, waits, wait,
             waiting, pauses, pause, remains standing, stays, recovers, recover, regains balance, regains his balance,
-            regains her balance, keeps balance, catches himself, catches herself]
+            regains her balance, keeps balance, catches himself, catches herself, comes to rest, comes to a stop,
+            compensates, gains balance, gains his balance, gains her balance, balancing itself, keeps his balance,
+            keeps her balance, keeps its balance, stands, stands there, stands upright, remains]
   kind: state
   prompt: standing
   seconds: 0.8
@@ -69,7 +77,8 @@ in_place_jog:
        checks: [[right_knee, above, left_knee, 0.1]]}
 turn:
   phrases: [turn around, turns around, turning around, turn, turns, turning, turned, spin, spins, spinning, rotates,
-            rotate, rotating, turns on the spot, turns round, turn round]
+            rotate, rotating, turns on the spot, turns round, turn round, curve, whirls around, change of direction,
+            changes direction, changes its direction, changes his direction]
   kind: turn
   seconds: 1.2
 sit_down:
@@ -100,7 +109,7 @@ kneel_down:
   seconds: 1.4
 squat:
   phrases: [squat down, squats down, squat, squats, squatting, squatted, squad, squads, crouch, crouches, crouching,
-            crouched, knee bends, knee bend, bends his knees, bends her knees, bends the knees, bending the knees,
+            crouched, ducks, ducking, knee bends, knee bend, bends his knees, bends her knees, bends the knees, bending the knees,
             goes down into a squat]
   kind: state
   prompt: squatting
@@ -205,7 +214,7 @@ bow:
     - {pose: {spine1: [30, 0, 0], spine2: [15, 0, 0], spine3: [10, 0, 0], neck: [10, 0, 0], both_shoulder: [0, 0, -75]},
        planted: [left, right], hold: 0.5, checks: [[head, below, pelvis, -0.5]]}
 kick:
-  phrases: [kick, kicks, kicking, kicked]
+  phrases: [kick, kicks, kicking, kicked, sidekick, side kick, jump kick]
   kind: cycle
   side: right
   seconds: 1.0
@@ -249,7 +258,9 @@ balance:
 raise_arms:
   phrases: [raises his arms, raises her arms, raises both arms, raises the arms, raise his arms, lifts his arms,
             lifts her arms, lifts both arms, raises his hands, raises her hands, raises both hands, puts his hands up,
-            puts her hands up, hands up, arms up, stretches his arms up, stretches her arms up]
+            puts her hands up, hands up, arms up, stretches his arms up, stretches her arms up, raises their arms,
+            lifts their arms, raise their arms, raises its arms, lifts its arms, stretches, stretching, stretches his body,
+            stretches her body]
   kind: state
   prompt: standing with both arms raised above the head
   seconds: 1.0
@@ -261,3 +272,31 @@ lower_arms:
   kind: state
   prompt: standing
   seconds: 1.0
+punch:
+  phrases: [punch, punches, punching, punched, boxes, boxing, jabs, jab, strikes, strikes out, hits, hitting]
+  kind: cycle
+  side: right
+  seconds: 0.7
+  count: 1
+  keys:
+    - {pose: {left_shoulder: [0, -60, -30], left_elbow: [0, -120, 0], right_shoulder: [0, 0, 65]}, planted: [left, right]}
+    - {pose: {left_shoulder: [0, -90, 0], left_elbow: [0, -5, 0], right_shoulder: [0, 0, 65]}, planted: [left, right],
+       checks: [[left_wrist, above, left_hip, 0.3]]}
+wipe:
+  phrases: [wipe, wipes, wiping, wiped, cleans, cleaning, polishes, polishing, scrubs, scrubbing, stirs, stirring]
+  kind: cycle
+  side: right
+  seconds: 0.8
+  count: 3
+  keys:
+    - {pose: {left_shoulder: [0, -50, -45], left_elbow: [0, -30, 0], right_shoulder: [0, 0, 65]}, planted: [left, right]}
+    - {pose: {left_shoulder: [0, -85, -45], left_elbow: [0, -30, 0], right_shoulder: [0, 0, 65]}, planted: [left, right]}
+look_around:
+  phrases: [looks around, look around, looking around, looks to the left, looks to the right, looks left, looks right,
+            turns his head, turns her head, turns the head, shakes his head, shakes her head, shakes the head]
+  kind: cycle
+  seconds: 1.0
+  count: 2
+  keys:
+    - {pose: {neck: [0, 35, 0], head: [0, 20, 0], both_shoulder: [0, 0, -70]}, planted: [left, right]}
+    - {pose: {neck: [0, -35, 0], head: [0, -20, 0], both_shoulder: [0, 0, -70]}, planted: [left, right]}
