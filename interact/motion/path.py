@@ -14,6 +14,7 @@ import numpy as np
 
 from interact.errors import InteractError
 
+ROOMY = 1.5       # metres of clearance beyond which a region is roomy enough for any walk (then size decides)
 CELL = 0.05          # metres per grid cell
 BODY_RADIUS = 0.32  # clearance a walking body needs around its centre line at chest and head height
 FOOT_REACH = 0.28    # no higher top than a stair's rise within this distance of a walker's centre line
@@ -34,22 +35,31 @@ class FloorMap:
 
     @property
     def clearance(self) -> np.ndarray:
-        """(nx, ny) metres from each free cell to the nearest cell that is not free."""
+        """(nx, ny) metres from each free cell to the nearest cell that is not free (the floor
+        ends at the map's edge)."""
         if getattr(self, "_clearance", None) is None:
             from scipy.ndimage import distance_transform_edt
 
-            self._clearance = distance_transform_edt(self.free) * self.cell
+            self._clearance = distance_transform_edt(np.pad(self.free, 1))[1:-1, 1:-1] * self.cell
         return self._clearance
 
     @property
     def main(self) -> np.ndarray:
-        """(nx, ny) bool: the largest connected region of free cells (where walks can go)."""
+        """(nx, ny) bool: the roomiest connected region of free cells (where walks can go): the
+        one with the most clearance, then the largest (a floor that runs on outside a room's
+        walls leaves a narrow ring larger than the room)."""
         if getattr(self, "_main", None) is None:
             from scipy.ndimage import label
+            from scipy.ndimage import maximum as region_max
 
             lab, n = label(self.free, structure=np.ones((3, 3)))
-            sizes = np.bincount(lab.ravel())[1:] if n else np.zeros(0)
-            self._main = lab == (1 + int(np.argmax(sizes))) if n else self.free.copy()
+            if not n:
+                self._main = self.free.copy()
+            else:
+                sizes = np.bincount(lab.ravel())[1:]
+                room = np.round(np.asarray(region_max(self.clearance, lab, np.arange(1, n + 1))), 1)
+                best = max(range(n), key=lambda k: (min(room[k], ROOMY), sizes[k]))
+                self._main = lab == 1 + best
         return self._main
 
     def in_main(self, xy) -> bool:

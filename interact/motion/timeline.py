@@ -197,8 +197,10 @@ class Planner:
         text, obj = self.prompt(step, verb)
         return self.opt.state(text, obj)
 
-    def start_state(self, first) -> State:
-        """Where the motion begins: the state the first step starts from, else standing."""
+    def start_state(self, first, steps=()) -> State:
+        """Where the motion begins: the state the first step starts from, else standing (in the
+        open when no step names an object)."""
+        steps = list(steps) or [first]
         verb = first.start
         if verb is None and first.verb == "stand_up" and first.object is not None:
             for cand in ("ride", "sit_down", "lie_down"):
@@ -211,6 +213,10 @@ class Planner:
             return self.key_state(first, verb)
         s = self.opt.state("standing", None)
         xy = feet_xy(self.k, s.params)
+        if all(st.object is None for st in steps) and self.fm.main.any():
+            xy, h = self._open_start(steps, xy, heading(self.k.joints(s.params)))
+            s = anchor(self.k, s, xy, h)
+            return self.place_upright(s, s.params)
         if not self.fm.in_main(xy) or self.fm.clearance_at(xy)[0] < ROOM:
             # behind a wall (walks could not leave), or too near one to wave an arm: the nearest roomy spot
             ij = np.argwhere(self.fm.main & (self.fm.clearance >= ROOM))
@@ -220,10 +226,42 @@ class Planner:
             s = anchor(self.k, s, pts[np.argmin(np.linalg.norm(pts - xy, axis=1))], heading(self.k.joints(s.params)))
         return self.place_upright(s, s.params)    # and clear of walls and objects
 
+    def _open_start(self, steps, xy, h) -> tuple[np.ndarray, float]:
+        """Where a motion about the body alone starts: the floor's most open spot, facing the way
+        the first straight walk has the longest run (walking back from there first); a circle
+        starts in the middle."""
+        ij = np.argwhere(self.fm.main)
+        clear = self.fm.clearance[ij[:, 0], ij[:, 1]]
+        best = self.fm.point(ij[clear >= clear.max() - 1e-6])
+        centre = best[np.argmin(np.linalg.norm(best - xy, axis=1))]
+        walk = next((st for st in steps if st.entry["kind"] == "locomotion"), None)
+        if walk is not None and walk.shape == "circle":     # a circle round the open spot
+            sign = -1.0 if walk.clockwise else 1.0
+            r = min(walk.distance or 1.25, max(float(clear.max()) - 0.1, 0.5))
+            start = centre - sign * r * np.array([-math.sin(h), math.cos(h)])
+            return (start, h) if self.fm.is_free(start[None])[0] else (centre, h)
+        if walk is None or walk.goal:
+            return centre, h
+        offset = {"backward": math.pi, "left": math.pi / 2, "right": -math.pi / 2}.get(walk.direction, 0.0)
+        ts = np.arange(0.0, 12.0, self.fm.cell)
+        runs = []
+        for k in range(8):
+            hd = h + k * math.pi / 4
+            f = np.array([math.cos(hd), math.sin(hd)])
+            behind = centre[None] - ts[:, None] * f
+            ok = self.fm.is_free(behind) & (self.fm.clearance_at(behind) >= ROOM)
+            back = ts[int(np.argmin(ok)) - 1] if not ok.all() else ts[-1]
+            start = centre - back * f
+            ahead = self.fm.is_free(start[None] + ts[:, None] * f)
+            run = ts[int(np.argmin(ahead)) - 1] if not ahead.all() else ts[-1]
+            runs.append((round(run, 2), -k, start, hd))
+        run, _, start, hd = max(runs, key=lambda r: (r[0], r[1]))
+        return start, hd - offset
+
     # -- building ----------------------------------------------------------------------------
 
     def build(self, steps) -> Timeline:
-        self.state = self.start_state(steps[0])
+        self.state = self.start_state(steps[0], steps)
         self.origin = feet_xy(self.k, self.state.params)     # where "goes back to the start" goes
         start, end = self.tl.hold(self.state, 0.5, pin=4.0)
         self.tl.segments.append(Segment(-1, "start", "hold", start, end, self.state.label,
