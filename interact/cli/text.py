@@ -14,14 +14,33 @@ def register(sub) -> None:
     p.add_argument("--scene", "-s", default=None,
                    help="built-in scene name, scene YAML or mesh (default: a bare floor)")
     p.add_argument("--compact", action="store_true", help="one-line JSON")
+    p.add_argument("--motion", action="store_true",
+                   help="read the text as a motion (interact animate): its steps and what each clause was read as")
     p.set_defaults(func=_parse)
 
 
 def _parse(args) -> int:
+    if args.motion:
+        return _motion(args)
     from interact.text.language.parse import parse
 
     intent = parse(args.text, args.scene)
     print(json.dumps(intent.to_dict(), indent=None if args.compact else 2))
     for w in intent.warnings:
         print(f"interact: warning: {w}", file=sys.stderr)
+    return 0
+
+
+def _motion(args) -> int:
+    from interact.motion.steps import read_clauses, split_steps
+    from interact.scene import Scene
+
+    scene = Scene.load(args.scene) if args.scene else None
+    clauses = read_clauses(args.text)
+    steps = [s.to_dict() for s in split_steps(args.text, scene)]
+    print(json.dumps({"text": args.text, "clauses": clauses, "steps": steps}, indent=None if args.compact else 2))
+    for c in clauses:
+        if not c["understood"]:
+            print(f"interact: warning: '{c['clause']}' is not understood (no verb of interact/motion/verbs.yaml)",
+                  file=sys.stderr)
     return 0

@@ -322,6 +322,12 @@ def _pose_or_unknown(p: Matcher, st: _State, c: _Clause) -> bool:
     return True
 
 
+# what each clause step reads a clause as, for `interact parse`
+_READ_AS = {"_action_naming_things": "action", "_negated": "negated pose phrase", "_names_missing_object": "names a missing object",
+            "_body_on_body": "pose phrase (body on body)", "_kept_apart": "pose phrase (kept off an object)",
+            "_explicit_contact": "contact", "_affordance": "affordance", "_stated_posture": "posture",
+            "_pose_or_unknown": "pose phrase"}
+
 _CLAUSE_STEPS = (_note_props, _action_naming_things, _warn_missing, _self_contact, _negated, _names_missing_object,
                  _remember_objects, _body_on_body, _kept_apart, _explicit_contact, _affordance, _stated_posture, _pose_or_unknown)
 
@@ -500,13 +506,20 @@ def _parse(p: Matcher, prompt: str) -> Intent:
     if not clauses:
         raise InteractError(f"the prompt {prompt!r} has no words: pass a sentence such as 'sitting on the bench'")
     embs = p.encode([c for c, _, _ in clauses])
+    said: dict = {}
     for (text, tokens, mentions), emb in zip(clauses, embs):
+        new = _references(text, tokens, mentions, said)
+        if new != text and len(again := p.clauses(new)) == 1:
+            (text, tokens, mentions), emb = again[0], p.encode([new])[0]
+        _remember(said, tokens, mentions)
         c = _read_clause(p, text, tokens, mentions, emb)
         if set(tokens) & WIDE:
             st.wide.append(text)
         for step in _CLAUSE_STEPS:
             if step(p, st, c):
                 break
+        st.intent.clauses.append({"clause": text, "read_as": _READ_AS.get(step.__name__, "pose phrase")
+                                  if text not in st.intent.unknown else "not understood"})
     found = _find_actions(st)
     _choose_posture(st)
     _accept_actions(st, found)
@@ -522,7 +535,48 @@ def _parse(p: Matcher, prompt: str) -> Intent:
             seen.add(key)
             st.intent.relations.append(r)
     _note_ambiguous(p, st.intent, prompt)
+    for c in st.intent.clauses:   # pose phrases the pose vocabulary does not know
+        if c["read_as"] == "pose phrase" and c["clause"] in st.intent.suggestions:
+            c["read_as"] = "not understood"
     return st.intent
+
+
+PRONOUNS = ("them", "they")   # "it" is more often a thing than a body part
+
+
+def _references(text: str, tokens: list[str], mentions: list[Mention], said: dict) -> str:
+    """A clause with its references filled in from the clauses before: "places them on the back of
+    his head" (them: the hands named before), "both arms straight and symmetrically apart at the
+    shoulders' level" (the second part is about the arms too). `said`: the last plural body part
+    named, and the last clause's subject."""
+    words = WORD.findall(text.lower())
+    if said.get("plural") and (pron := next((w for w in PRONOUNS if w in words), None)):
+        return re.sub(rf"\b{pron}\b", said["plural"], text, count=1, flags=re.IGNORECASE)
+    if said.get("subject") is None or _subject(tokens, mentions) or not tokens or tokens[0] in V.STOPWORDS:
+        return text
+    if any(m.kind != "body" for m in mentions) or any(t.endswith("ing") or t in V.NEGATION for t in tokens):
+        return text
+    return f"{said['subject']} {text}"
+
+
+def _remember(said: dict, tokens: list[str], mentions: list[Mention]) -> None:
+    bodies = [m for m in mentions if m.kind == "body"]
+    said["subject"] = _subject(tokens, mentions)
+    for m in bodies:
+        if m.plural or m.side == "both":
+            said["plural"] = _phrase(m)
+
+
+def _subject(tokens: list[str], mentions: list[Mention]) -> str | None:
+    """The body part a clause begins with ("both arms straight"), as words."""
+    content = [k for k, t in enumerate(tokens) if t not in V.STOPWORDS]
+    first = next((m for m in mentions if m.kind == "body"), None)
+    return _phrase(first) if first and content and first.start <= content[0] < first.end else None
+
+
+def _phrase(m: Mention) -> str:
+    side = {"left": "the left ", "right": "the right ", "both": "both "}.get(m.side, "the ")
+    return side + m.text
 
 
 def parse(prompt: str, scene=None, encoder=None) -> Intent:

@@ -37,7 +37,8 @@ TOUCH_VERBS = frozenset("""cover covers covering touch touches touching scratch 
     squeeze squeezes squeezing slap slaps slapping lay lays laying place places placing placed put puts putting
     prop props propping propped shield shields shielding tuck tucks tucking wrap wraps wrapping""".split())
 PLACES = frozenset({"front", "near", "next", "above", "below", "beside", "beyond", "past",
-                    "height", "level", "high", "low"})   # "arms at the height of the shoulders": a level, not a touch
+                    "height", "level", "high", "low", "apart"})   # "arms at the height of the shoulders": a level
+LEVELS = frozenset({"level", "height", "high", "low", "width", "wide"})   # "at shoulder level", "the shoulders' height"
 APART = frozenset({"away", "off", "clear"})   # "hands away from the face": kept apart
 OF = frozenset({"of", "the", "his", "her", "their", "my", "your"})
 TOGETHER = frozenset({"together", "clasped", "joined", "interlaced", "interlocked"})
@@ -103,8 +104,8 @@ def read(tokens: list[str], bodies: list[Mention], negated: bool, clause: str) -
         between = set(tokens[lo:hi])
         if between & APART:   # "the hands away from the face"
             negated = True
-        elif between & PLACES:   # "in front of the chest", "near the face": where, not a touch
-            return []
+        elif between & PLACES or set(tokens[surface.end:surface.end + 1]) & LEVELS:   # "in front of the chest",
+            return []                                                                 # "at shoulder level": where
         linked = bool(between & LINKS) or subject in with_ or bool(between & APART)
         if not (linked or verb) or subject.base == surface.base and not (linked and surface.side):
             return []
