@@ -554,6 +554,8 @@ def _references(text: str, tokens: list[str], mentions: list[Mention], said: dic
         return re.sub(rf"\b{pron}\b", said["plural"], text, count=1, flags=re.IGNORECASE)
     if said.get("subject") is None or _subject(tokens, mentions) or not tokens or tokens[0] in V.STOPWORDS:
         return text
+    if tokens[0].endswith("s") and not tokens[0].endswith("ss"):   # "does a backflip": a new predicate
+        return text
     if any(m.kind != "body" for m in mentions) or any(t.endswith("ing") or t in V.NEGATION for t in tokens):
         return text
     return f"{said['subject']} {text}"
