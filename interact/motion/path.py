@@ -231,11 +231,12 @@ def _round_corners(pts: np.ndarray, iters: int = 2) -> np.ndarray:
 
 
 def circle(fm: FloorMap, start, heading: float, clockwise: bool, radius: float | None = None,
-           n: int = 64) -> np.ndarray:
+           n: int = 64, sweep: float = 1.0) -> np.ndarray:
     """A full circle (n+1, 2) through `start`, tangent to `heading` (radians, from +X), turning
-    right when `clockwise` (seen from above). Tries radii from 1.5 m (or `radius`) within
-    1-3 m, then other headings, until the whole circle is on free floor."""
+    right when `clockwise` (seen from above); `sweep` < 1: that part of it (an arc). Tries radii
+    from 1.5 m (or `radius`) within 1-3 m, then other headings, until the whole circle is on free floor."""
     start = np.asarray(start, float)
+    n = max(8, int(round(n * sweep)))
     radii = [radius] if radius else [1.5, 1.25, 1.0, 1.75, 2.0, 2.5, 3.0]
     headings = [heading + k * math.pi / 4 for k in (0, 1, -1, 2, -2, 3, -3, 4)]
     sign = -1.0 if clockwise else 1.0
@@ -245,7 +246,7 @@ def circle(fm: FloorMap, start, heading: float, clockwise: bool, radius: float |
             left = np.array([-f[1], f[0]])
             centre = start + sign * r * left
             a0 = math.atan2(*(start - centre)[::-1])
-            ang = a0 + sign * np.linspace(0, 2 * math.pi, n + 1)
+            ang = a0 + sign * np.linspace(0, 2 * math.pi * sweep, n + 1)
             pts = centre + r * np.stack([np.cos(ang), np.sin(ang)], 1)
             line = np.concatenate([np.linspace(pts[i], pts[i + 1], 4) for i in range(n)])
             if fm.is_free(line).all():

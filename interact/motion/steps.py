@@ -88,10 +88,11 @@ class Step:
     goal: str | None = None         # locomotion: "start" (back where the motion began)
     strides: int | None = None      # locomotion: its length in steps ("takes two steps")
     degrees: float | None = None    # turn: how far (+ left, - right)
+    sweep: float = 1.0              # circle: the part of a full circle ("a quarter circle": 0.25)
 
     def to_dict(self) -> dict:
         return {k: getattr(self, k) for k in ("text", "verb", "count", "side", "object", "start", "shape",
-                                              "clockwise", "distance", "direction", "goal", "strides", "degrees")}
+                                              "clockwise", "distance", "direction", "goal", "strides", "degrees", "sweep")}
 
 
 def _phrases(key: str = "phrases") -> list[tuple[str, str]]:
@@ -156,6 +157,9 @@ def split_steps(text: str, scene=None) -> list[Step]:
                 s.verb, s.entry = alt, verb_table()[alt]
         if s.entry["kind"] == "locomotion":
             _way(s, g, rest, steps)
+            if s.shape == "circle":
+                s.sweep = next((f for w, f in (("three quarter", 0.75), ("quarter", 0.25), ("half", 0.5), ("semi", 0.5))
+                                if w in g), 1.0)
         elif s.entry["kind"] == "turn":
             s.degrees = _turn_degrees(g)
         steps.append(s)

@@ -342,7 +342,12 @@ class Planner:
                 h0, xy0 = heading(self.k.joints(cur)), feet_xy(self.k, cur)
             route = path.plan(self.fm, xy0, self.origin)
         elif shape == "circle":
-            route = path.circle(self.fm, xy0, h0, step.clockwise, step.distance)
+            sweep = getattr(step, "sweep", 1.0)
+            radius = step.distance
+            if radius is None and step.strides and sweep < 1:   # "a quarter circle with 4 steps"
+                radius = float(np.clip(distance / (2 * math.pi * sweep), 0.5, 3.0))
+            route = path.circle(self.fm, xy0, h0, step.clockwise, radius, sweep=sweep)
+            shape = "circle" if sweep >= 1 else "arc"
         elif shape == "line" or (step.object is None and shape is None):
             route = path.line(self.fm, xy0, h0 + offset, distance)
         else:

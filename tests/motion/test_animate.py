@@ -107,3 +107,26 @@ def test_motion_suite_checks_on_the_frames(bench_motion):
     assert not lying["passed"]
     with pytest.raises(InteractError, match="unknown check"):
         run_motion_checks([{"check": "teleport"}], bench_motion)
+
+
+def test_new_motion_checks_on_the_frames(bench_motion):
+    """Walking to the bench and sitting: the body moves, its pelvis drops, no hand goes above the head."""
+    from interact.errors import InteractError
+    from interact.motion.checks import run_motion_checks
+
+    rows = {r["check"]: r for r in run_motion_checks([
+        {"check": "moves", "direction": "any", "min": 0.5},
+        {"check": "lowers", "joint": "pelvis", "by": 0.3},
+        {"check": "rises_above", "joint": "left_wrist", "over": "head", "count": 0, "max": 0},
+        {"check": "ends", "joint": "head", "above": "pelvis", "by": 0.3},
+        {"check": "turns", "absolute": True, "max": 360},
+    ], bench_motion)}
+    assert all(r["passed"] for r in rows.values()), rows
+    failing = run_motion_checks([{"check": "lifts", "joint": "pelvis", "by": 0.5},
+                                 {"check": "leans", "direction": "backward", "min": 60},
+                                 {"check": "moves", "direction": "any", "max": 0.1}], bench_motion)
+    assert not any(r["passed"] for r in failing), failing
+    with pytest.raises(InteractError, match="direction"):
+        run_motion_checks([{"check": "moves", "direction": "up"}], bench_motion)
+    with pytest.raises(InteractError, match="unknown joint"):
+        run_motion_checks([{"check": "lowers", "joint": "tail", "by": 0.1}], bench_motion)

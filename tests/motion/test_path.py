@@ -37,3 +37,15 @@ def test_clockwise_circle_on_free_floor():
         assert 1.0 <= fit["radius_m"] <= 3.0 and fit["rms_m"] < 0.01
         assert (fit["swept_deg"] < -350) if clockwise else (fit["swept_deg"] > 350)
         assert fm.is_free(c).all()
+
+
+def test_the_walkable_floor_is_the_roomiest_region():
+    """empty_room's floor runs on outside its walls; the ring outside is larger than the room but
+    narrow: walks happen inside."""
+    from interact.motion import path
+    from interact.scene import Scene
+
+    fm = path.floor_map(Scene.load("empty_room"))
+    assert fm.in_main(np.array([0.0, 0.0]))
+    assert not fm.in_main(np.array([3.2, -2.75]))
+    assert fm.clearance.max() > 1.2

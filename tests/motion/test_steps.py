@@ -3,7 +3,7 @@
 import pytest
 
 from interact.errors import InteractError
-from interact.motion.steps import split_steps, verb_table
+from interact.motion.steps import read_clauses, split_steps, verb_table
 from interact.scene import Scene
 
 
@@ -58,3 +58,57 @@ def test_every_table_verb_is_reachable_by_its_phrases():
         for phrase in entry["phrases"][:1]:
             steps = split_steps(phrase)
             assert steps[0].verb == verb, (verb, phrase)
+
+
+def test_directions_goals_and_lengths(room):
+    (back,) = split_steps("A person walks five steps backwards.", room)
+    assert (back.verb, back.direction, back.strides) == ("walk", "backward", 5)
+    left, right = split_steps("a person takes a step to the left and then one to the right", room)
+    assert (left.direction, left.strides, right.verb, right.direction) == ("left", 1, "walk", "right")
+    walk, turn, ret = split_steps("someone goes forward, turns around and goes back to the starting point", room)
+    assert (walk.verb, turn.verb, turn.degrees, ret.verb, ret.goal) == ("walk", "turn", 180.0, "walk", "start")
+    (push,) = split_steps("the man gets pushed from the front", room)
+    assert (push.verb, push.direction) == ("stumble", "backward")
+    (quarter,) = split_steps("turns 90 degrees to the right", room)
+    assert quarter.degrees == -90.0
+    steps = split_steps("walks back and forth twice", room)
+    assert [s.goal for s in steps] == [None, "start", None, "start"]
+
+
+def test_repetitions_start_states_and_weak_verbs(room):
+    jump, again = split_steps("a person jumps and again", room)
+    assert jump.verb == again.verb == "jump"
+    (up,) = split_steps("A kneeling person stands up.", room)
+    assert (up.verb, up.start) == ("stand_up", "kneel_down")
+    (kneel,) = split_steps("a person goes down on his knees", room)
+    assert kneel.verb == "kneel_down"          # "goes" walks only where nothing else is named
+    (walk,) = split_steps("a human goes two steps", room)
+    assert (walk.verb, walk.strides) == ("walk", 2)
+    (wave,) = split_steps("waves with the left hand once", room)
+    assert (wave.side, wave.count) == ("left", 1)
+    raise_, lower = split_steps("briefly raises both hands and moves them back down", room)
+    assert (raise_.verb, lower.verb) == ("raise_arms", "lower_arms")
+
+
+def test_clauses_say_what_they_were_read_as():
+    rows = read_clauses("a person walks forward slowly, then quickly, and juggles three balls")
+    assert [r["read_as"] for r in rows] == ["step: walk", "modifier of the step before", None]
+    assert [r["understood"] for r in rows] == [True, True, False]
+
+
+def test_one_sided_cycles_leave_the_other_arm_down():
+    """A waving (or throwing, punching...) hand moves; the other arm hangs below its shoulder."""
+    from interact.body import BodyModel
+    from interact.motion.keystates import J, Kinematics, table_pose
+
+    k = Kinematics(BodyModel.default())
+    for verb, entry in verb_table().items():
+        if entry["kind"] != "cycle" or not entry.get("side"):
+            continue
+        for side, other in (("left", "right"), ("right", "left")):
+            for key in entry["keys"]:
+                p = k.neutral()
+                p["body_pose"] = p["body_pose"].copy()
+                p["body_pose"][:63] = table_pose(key["pose"], side)
+                j = k.joints(p)
+                assert j[J[f"{other}_wrist"], 2] < j[J[f"{other}_shoulder"], 2] - 0.1, (verb, side)
