@@ -139,7 +139,12 @@ def _wrap(a: float) -> float:
 
 def table_pose(joints: dict, side: str | None = None) -> np.ndarray:
     """(63,) body_pose from {joint: [x, y, z] degrees}; `both_` sets left and mirrors right; a
-    `side` of "right" mirrors the whole table (written for the left)."""
+    `side` of "right" mirrors the whole table (written for the left); "both": its left joints
+    on both sides (the right ones it names are the other arm's, and left out)."""
+    if side == "both":
+        both = {(f"both_{k[5:]}" if k.startswith("left_") else k): v for k, v in joints.items()
+                if not k.startswith("right_")}
+        return table_pose(both)
     pose = np.zeros((21, 3))
     for key, (x, y, z) in joints.items():
         names = [(key[5:], "left"), (key[5:], "right")] if key.startswith("both_") else [(key, None)]
@@ -165,6 +170,9 @@ def _swap(name: str) -> str:
 
 def check_pose(joints: np.ndarray, checks: list, side: str | None = None) -> list[dict]:
     """Evaluate the table's [joint, above|below, joint, metres] statements on one frame."""
+    if side == "both":   # the acting side's statements, on both sides
+        mine = [c for c in checks if not (c[0].startswith("right_") or c[2].startswith("right_"))]
+        return check_pose(joints, mine) + check_pose(joints, mine, "right")
     rows = []
     for a, rel, b, margin in checks:
         if side == "right":

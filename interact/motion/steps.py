@@ -162,6 +162,12 @@ def split_steps(text: str, scene=None) -> list[Step]:
                                 if w in g), 1.0)
         elif s.entry["kind"] == "turn":
             s.degrees = _turn_degrees(g)
+        elif s.entry.get("travels"):     # "jumps forward": the cycle lands further on
+            m = re.search(r"\b(forwards?|ahead|backwards?|back|sideways)\b|\bto (?:the |his |her |its )?(left|right)\b", rest)
+            if m:
+                w = m.group(1) or m.group(2)
+                s.direction = {"forwards": "forward", "ahead": "forward", "backwards": "backward", "back": "backward",
+                               "sideways": "left"}.get(w, w)
         steps.append(s)
         if re.search(r"\band (?:again|once more|once again|one more time)$", g):   # "jumps and again"
             steps.append(_copy(s))
@@ -291,6 +297,8 @@ def _count(text: str, entry: dict) -> int:
 def _side(text: str, entry: dict) -> str | None:
     if not entry.get("side"):
         return None
+    if re.search(r"\b(?:both|two|its two|his two|her two) (?:hands|arms|feet|legs)\b|\bhands\b|\barms\b", text):
+        return "both"
     m = re.search(r"\b(left|right)\b", text)
     return m.group(1) if m else entry["side"]
 

@@ -538,6 +538,11 @@ class Planner:
         keys = step.entry["keys"]
         per = float(step.entry.get("seconds", 1.0)) / len(keys)
         key_params = [self._key_params(base, key, step.side) for key in keys]
+        travel = self._travel(step)
+        if travel is not None:        # "jumps forward": from the first airborne key on, further on
+            first = next((k for k, key in enumerate(keys) if key.get("lift")), len(keys))
+            for params in key_params[first:]:
+                params["transl"][:2] += travel
         seg_start = self.tl.n
         marks = []
         prev, prev_planted = cur, self.tl.grounded(cur)
@@ -565,10 +570,21 @@ class Planner:
                     for f in range(max(0, frame - 3), frame + 1 + int(float(key.get("hold", 0)) * self.fps)):
                         self.tl.reach.append((f, joint, floor + float(height)))
                 prev, prev_planted = params, want
+        if travel is not None:
+            cur = {k: v.copy() for k, v in cur.items()}
+            cur["transl"][:2] += travel
         self.tl.transition(prev, cur, per, prev_planted & self.tl.grounded(cur), pin_end=2.0)
         self.tl.segments.append(Segment(i, step.verb, "cycle", seg_start, self.tl.n, step.text, keys=marks,
                                         info={"count": step.count, "side": step.side}))
         self.state = State(cur, "standing", label=f"after {step.text}")
+
+    def _travel(self, step) -> np.ndarray | None:
+        """(2,) how far a travelling cycle ("jumps forward") moves the body, or None."""
+        if not step.entry.get("travels") or not getattr(step, "direction", None):
+            return None
+        offset = {"forward": 0.0, "backward": math.pi, "left": math.pi / 2, "right": -math.pi / 2}[step.direction]
+        h = heading(self.k.joints(self.tl.last())) + offset
+        return float(step.entry["travels"]) * np.array([math.cos(h), math.sin(h)], np.float32)
 
     def _key_params(self, base: State, key: dict, side: str | None) -> dict:
         """A cycle key: the base pose with the key's joints set, placed on the planted feet."""
@@ -611,6 +627,9 @@ class Planner:
 
 
 def _joints_named(pose: dict, side: str | None) -> list[str]:
+    if side == "both":   # the left joints on both sides (see keystates.table_pose)
+        both = {(f"both_{k[5:]}" if k.startswith("left_") else k): v for k, v in pose.items() if not k.startswith("right_")}
+        return _joints_named(both, None)
     out = []
     for key in pose:
         names = [f"left_{key[5:]}", f"right_{key[5:]}"] if key.startswith("both_") else [key]

@@ -19,6 +19,9 @@
 # strides:   a locomotion's length in steps when the sentence gives none (a walk is several strides).
 # push:      the verb is something done to the body ("gets pushed from behind"): it stumbles the way
 #            the push goes.
+# travels:   a cycle that moves the body this far (metres) when the sentence gives it a direction
+#            ("jumps forward"): the keys from the first airborne one on land there.
+# side:      a one-sided cycle's default side; its keys are written for the left ("both hands": both).
 walk:
   phrases: [walk, walks, walking, walked, walkes, stroll, strolls, strolling, go to, goes to, going to, heads to,
             heading to, moves to, moving to, approach, approaches, paces, pace, steps forward, step, steps, stepping,
@@ -155,6 +158,7 @@ pick_up:
 jump:
   phrases: [jump, jumps, jumping, jumped, hops, hop, hopping, hopped, leaps, leap, leaping, leaped, skips, skip]
   kind: cycle
+  travels: 0.4
   seconds: 1.1
   count: 1
   keys:

@@ -112,3 +112,22 @@ def test_one_sided_cycles_leave_the_other_arm_down():
                 p["body_pose"][:63] = table_pose(key["pose"], side)
                 j = k.joints(p)
                 assert j[J[f"{other}_wrist"], 2] < j[J[f"{other}_shoulder"], 2] - 0.1, (verb, side)
+
+
+def test_both_hands_and_travelling_cycles(room):
+    from interact.body import BodyModel
+    from interact.motion.keystates import J, Kinematics, check_pose, table_pose
+
+    (wave,) = split_steps("a human waves with both hands", room)
+    assert wave.side == "both"
+    k = Kinematics(BodyModel.default())
+    p = k.neutral()
+    key = wave.entry["keys"][0]
+    p["body_pose"] = p["body_pose"].copy()
+    p["body_pose"][:63] = table_pose(key["pose"], "both")
+    j = k.joints(p)
+    assert j[J["left_wrist"], 2] > j[J["head"], 2] and j[J["right_wrist"], 2] > j[J["head"], 2]
+    rows = check_pose(j, key["checks"], "both")
+    assert len(rows) == 2 and all(r["holds"] for r in rows)
+    (jump,) = split_steps("a person jumps forward", room)
+    assert (jump.verb, jump.direction) == ("jump", "forward")
