@@ -145,6 +145,10 @@ def split_steps(text: str, scene=None) -> list[Step]:
             continue
         start, end, verb = verbs[0]
         s = Step(text=g, verb=verb, entry=verb_table()[verb])
+        for v in s.entry.get("variants", []):    # "claps above the head": the verb's other keys
+            if re.search(v["when"], g):
+                s.entry = {**s.entry, "keys": v["keys"]}
+                break
         rest = g[:start] + " " + g[end:]
         s.count = _count(g, s.entry)
         s.side = _side(rest, s.entry)

@@ -21,6 +21,7 @@
 #            the push goes.
 # travels:   a cycle that moves the body this far (metres) when the sentence gives it a direction
 #            ("jumps forward"): the keys from the first airborne one on land there.
+# variants:  other keys for a cycle when its clause matches `when` (a regular expression: "claps above the head").
 # side:      a one-sided cycle's default side; its keys are written for the left ("both hands": both).
 walk:
   phrases: [walk, walks, walking, walked, walkes, stroll, strolls, strolling, go to, goes to, going to, heads to,
@@ -207,6 +208,13 @@ clap:
   keys:
     - {pose: {both_shoulder: [0, -70, -25], both_elbow: [0, -45, 0]}, planted: [left, right]}
     - {pose: {both_shoulder: [0, -80, -15], both_elbow: [0, -25, 0]}, planted: [left, right], together: [left_wrist, right_wrist]}
+  variants:
+    - when: \b(?:above|over) (?:his |her |its |their |the )?head\b
+      keys:
+        - {pose: {both_collar: [0, 0, 25], both_shoulder: [0, 0, 50], both_elbow: [0, -10, 0]}, planted: [left, right],
+           checks: [[left_wrist, above, head, 0.05], [right_wrist, above, head, 0.05]]}
+        - {pose: {both_collar: [0, 0, 25], both_shoulder: [0, 0, 80], both_elbow: [0, -10, 0]}, planted: [left, right],
+           together: [left_wrist, right_wrist], checks: [[left_wrist, above, head, 0.05]]}
 bow:
   phrases: [bow, bows, bowing, bowed, takes a bow, take a bow, bends forward, bends forwards, bending forward, bent forward,
             leans forward, leaning forward, bends over, bend over, bending over, bends his upper body, bends the upper body,

@@ -131,3 +131,9 @@ def test_both_hands_and_travelling_cycles(room):
     assert len(rows) == 2 and all(r["holds"] for r in rows)
     (jump,) = split_steps("a person jumps forward", room)
     assert (jump.verb, jump.direction) == ("jump", "forward")
+
+
+def test_a_variant_of_a_verb_by_its_words(room):
+    (low,) = split_steps("a person claps", room)
+    (high,) = split_steps("a human claps his hands above his head", room)
+    assert low.verb == high.verb == "clap" and high.entry["keys"] != low.entry["keys"]
