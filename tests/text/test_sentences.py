@@ -12,7 +12,7 @@ def codes(intent) -> set[str]:
 
 def test_a_foot_lifted_off_the_ground_is_no_contact():
     it = parse("balancing on the left foot with the right foot lifted off the ground")
-    assert not any(r.body_part.startswith("right_foot") for r in it.relations)
+    assert {(r.body_part, r.object_part) for r in it.relations} == {("left_sole", "floor.surface")}
     assert {"standing_on_left_leg", "right_leg_raised"} <= codes(it)
 
 

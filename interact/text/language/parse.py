@@ -82,6 +82,7 @@ class _State:
     before: set[str] = field(default_factory=set)      # ... and the one before it (for the clause now read)
     all_places: set[str] = field(default_factory=set)  # objects named only as where the body is ("at the table")
     wide: list[str] = field(default_factory=list)       # clauses with a spreading word ("held wide")
+    codes: set[str] = field(default_factory=set)        # posecodes the pose phrases select
 
 
 # ---------------------------------------------------------------------------------------------
@@ -341,6 +342,7 @@ def _find_actions(st: _State) -> list:
     if not st.intent.pose_phrases:
         return []
     ts = TextScore.from_phrases(st.intent.pose_phrases)
+    st.codes = {i for sel in ts.posecodes if not sel.negated and sel.mode == "all" for i in sel.ids}
     st.implied += [p for p in (ACTIONS()[a.action].body_posture for a in ts.actions) if p]
     st.implied += [posture for sel in ts.posecodes for i in sel.ids for prefix, posture in T.POSECODE_POSTURES
                    if i.startswith(prefix) and not sel.negated]
@@ -444,6 +446,20 @@ def _merge_relations(st: _State) -> list[Relation]:
     return relations
 
 
+def _one_foot(p: Matcher, st: _State, relations: list[Relation]) -> list[Relation]:
+    """ "balancing on the left foot with the right foot lifted off the ground": the body stands on
+    the one sole the pose phrases leave down."""
+    if "floor.surface" not in p.s.parts or any(family(r.body_part) in ("foot", "sole", "leg") for r in relations):
+        return []
+    down = {s for s in ("left", "right") if f"standing_on_{s}_leg" in st.codes}
+    down |= {o for s, o in (("left", "right"), ("right", "left")) if f"{s}_leg_raised" in st.codes
+             or f"{s}_knee_raised" in st.codes or f"{s}_foot_raised" in st.codes}
+    if len(down) != 1:
+        return []
+    side = down.pop()
+    return [Relation(f"{side}_sole", "floor.surface", "on", "(standing on one foot)", 1.0, "posture")]
+
+
 def _support(p: Matcher, intent: Intent, relations: list[Relation], prompt: str, places=frozenset()) -> list[Relation]:
     """Relations a posture needs and the prompt did not give: standing-like -> soles on the
     floor; sitting / lying / riding -> the best matching affordance with that posture, else the floor."""
@@ -526,6 +542,7 @@ def _parse(p: Matcher, prompt: str) -> Intent:
     _settle_tentative(st)
     relations = _merge_relations(st)
     _held_wide(st, relations)
+    relations += _one_foot(p, st, relations)
     if not st.support_blocked:
         relations += _support(p, st.intent, relations, prompt, st.all_places)
     seen = set()
