@@ -95,10 +95,11 @@ class Step:
                                               "clockwise", "distance", "direction", "goal", "strides", "degrees", "sweep")}
 
 
-def _phrases(key: str = "phrases") -> list[tuple[str, str]]:
-    """(phrase, verb) pairs, longest phrase first."""
-    pairs = [(p.lower(), v) for v, e in verb_table().items() for p in e.get(key, [])]
-    return sorted(pairs, key=lambda pv: -len(pv[0]))
+@lru_cache(maxsize=2)
+def _phrases(key: str = "phrases") -> list[tuple[re.Pattern, str]]:
+    """(whole-word pattern, verb) pairs, longest phrase first."""
+    pairs = sorted({(p.lower(), v) for v, e in verb_table().items() for p in e.get(key, [])}, key=lambda pv: (-len(pv[0]), pv))
+    return [(re.compile(rf"\b{re.escape(p)}\b"), v) for p, v in pairs]
 
 
 def find_verbs(text: str) -> list[tuple[int, int, str]]:
@@ -106,8 +107,8 @@ def find_verbs(text: str) -> list[tuple[int, int, str]]:
     words count only where the text names no other verb."""
     for key in ("phrases", "weak"):
         found, taken = [], []
-        for phrase, verb in _phrases(key):
-            for m in re.finditer(rf"\b{re.escape(phrase)}\b", text):
+        for pattern, verb in _phrases(key):
+            for m in pattern.finditer(text):
                 if any(m.start() < e and s < m.end() for s, e in taken):
                     continue
                 taken.append((m.start(), m.end()))

@@ -32,7 +32,7 @@ walk:
             moves left, moves right, comes back, come back, coming back, returns, return, returning, marches, march,
             marching, shuffles, shuffling, tiptoes, sneaks, limps, limping, sidestep, sidesteps, side step, side steps,
             backs off, backing off, backs away, backing away, retreats, retreating, makes a step, makes two steps,
-            strides, striding, wanders, walk, makes a few steps, does a step, does two steps]
+            strides, striding, wanders, makes a few steps, does a step, does two steps]
   weak: [goes, go, going, moves, move, moving, carries, carrying, makes, proceeds, continues, comes, travels, passes]
   kind: locomotion
   froude: 0.16
@@ -52,7 +52,7 @@ stop:
             waiting, pauses, pause, remains standing, stays, recovers, recover, regains balance, regains his balance,
             regains her balance, keeps balance, catches himself, catches herself, comes to rest, comes to a stop,
             compensates, gains balance, gains his balance, gains her balance, balancing itself, keeps his balance,
-            keeps her balance, keeps its balance, stands, stands there, stands upright, remains]
+            keeps her balance, keeps its balance, stands there, stands upright, remains]
   kind: state
   prompt: standing
   seconds: 0.8
@@ -217,7 +217,7 @@ clap:
            together: [left_wrist, right_wrist], checks: [[left_wrist, above, head, 0.05]]}
 bow:
   phrases: [bow, bows, bowing, bowed, takes a bow, take a bow, bends forward, bends forwards, bending forward, bent forward,
-            leans forward, leaning forward, bends over, bend over, bending over, bends his upper body, bends the upper body,
+            leans forward, leaning forward, bending over, bends his upper body, bends the upper body,
             curtsies, nods]
   kind: cycle
   seconds: 1.8
