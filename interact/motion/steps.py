@@ -125,12 +125,10 @@ def split_steps(text: str, scene=None) -> list[Step]:
                             "and sits down'")
     groups: list[str] = []
     start_state = None
-    m = STARTING.match(re.sub(r"\s+", " ", text.lower().strip()))
-    if m and find_verbs(m.group(1)):
-        start_state = find_verbs(m.group(1))[0][2]
-    for n, piece in enumerate(_pieces(text)):
-        if n == 0 and m:
-            piece = piece[len(m.group(0)):] if piece.startswith(m.group(0)) else STARTING.sub("", piece)
+    lead = STARTING.match(re.sub(r"\s+", " ", text.lower().strip()))
+    if lead and find_verbs(lead.group(1)):
+        start_state = find_verbs(lead.group(1))[0][2]
+    for piece in _pieces(text):
         verbs = find_verbs(piece)
         if groups and not verbs and ELLIPSIS.match(piece) and find_verbs(groups[-1]):
             a, b, _ = find_verbs(groups[-1])[0]
