@@ -225,11 +225,11 @@ def step_report(motion: Motion, planner, seg) -> dict:
                            "holds": peaks == seg.info["count"]})
         if seg.verb == "wave":
             side = seg.info.get("side") or "left"
-            peaks = metrics.hand_peaks(motion.joints[seg.start:seg.end], hands=(f"{side}_wrist",))
-            above = float(np.mean(motion.joints[seg.start:seg.end, J[f"{side}_wrist"], 2] >
-                                  motion.joints[seg.start:seg.end, J["head"], 2]))
-            checks.append({"text": f"{side} hand above the head while waving", "value": round(above, 3),
-                           "holds": above > 0.5})
+            for side in ("left", "right") if side == "both" else (side,):
+                above = float(np.mean(motion.joints[seg.start:seg.end, J[f"{side}_wrist"], 2] >
+                                      motion.joints[seg.start:seg.end, J["head"], 2]))
+                checks.append({"text": f"{side} hand above the head while waving", "value": round(above, 3),
+                               "holds": above > 0.5})
     elif seg.kind in ("locomotion", "turn"):
         pel = motion.joints[seg.start:seg.end, 0, :2]
         shape = seg.info.get("shape")

@@ -152,6 +152,8 @@ def split_steps(text: str, scene=None) -> list[Step]:
         s.count = _count(g, s.entry)
         s.side = _side(rest, s.entry)
         s.object = _object(rest, scene)
+        if s.object is None and s.entry.get("climb") and scene is not None:   # "walks upstairs": the stairs
+            s.object = next((o.name for o in scene.objects if o.type == "stairs"), None)
         s.start = _start(rest, verbs[1:])
         s.shape, s.clockwise, s.distance = _shape(rest)
         if s.shape == "in_place" and s.entry["kind"] == "locomotion":

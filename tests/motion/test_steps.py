@@ -137,3 +137,8 @@ def test_a_variant_of_a_verb_by_its_words(room):
     (low,) = split_steps("a person claps", room)
     (high,) = split_steps("a human claps his hands above his head", room)
     assert low.verb == high.verb == "clap" and high.entry["keys"] != low.entry["keys"]
+
+
+def test_climbing_names_the_stairs_it_climbs():
+    (up,) = split_steps("A person walks upstairs.", Scene.load("stairs"))
+    assert (up.verb, up.object) == ("climb", "stairs")
