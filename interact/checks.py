@@ -75,7 +75,15 @@ MOTION = {
     # `relation` means what it means in a pose suite (within `tolerances.CONTACT`), on one frame
     "relation": Spec({"body_part": "str", "object_part": "str"}, {"within": "num", "at": "str"}),
     "rises": Spec({"min": "num"}),
+    "moves": Spec({"direction": "str"}, {"min": "num", "max": "num"}),
+    "turns": Spec({}, {"min": "num", "max": "num", "absolute": "bool"}),
+    "leans": Spec({"direction": "str", "min": "num"}),
+    "rises_above": Spec({"joint": "str", "over": "str"}, {"by": "num", "count": "int", "max": "int"}),
+    "lowers": Spec({"joint": "str", "by": "num"}),
+    "lifts": Spec({"joint": "str", "by": "num"}),
+    "ends": Spec({"joint": "str"}, {"below": "str", "above": "str", "by": "num"}),
 }
+DIRECTIONS = ("forward", "backward", "left", "right", "any")
 SPECS = {"pose": POSE, "motion": MOTION}
 
 
@@ -112,9 +120,11 @@ def _validate(c, k, specs: dict, body, scene) -> None:
         raise InteractError(f"{where}: `at` must be start or end, got {c['at']!r}")
     if specs is POSE:
         _validate_pose(c, name, where)
+    else:
+        _validate_motion(c, name, where)
     if body is not None:
         joints = set(body.joint_names)
-        for f in ("joint", "joints", "above_joint", "below_joint", "points", "hands"):
+        for f in ("joint", "joints", "above_joint", "below_joint", "points", "hands", "over", "below", "above"):
             if f in c:
                 for j in listed(c[f]):
                     if j not in joints:
@@ -149,6 +159,15 @@ def _validate_pose(c, name, where) -> None:
         raise InteractError(f"{where}: give above_joint, below_joint, min or max")
     if name == "distance" and len(listed(c["joints"])) != 2:
         raise InteractError(f"{where}: `joints` must name two joints")
+
+
+def _validate_motion(c, name, where) -> None:
+    if name == "moves" and c["direction"] not in DIRECTIONS:
+        raise InteractError(f"{where}: `direction` must be one of {', '.join(DIRECTIONS)}, got {c['direction']!r}")
+    if name == "leans" and c["direction"] not in ("forward", "backward"):
+        raise InteractError(f"{where}: `direction` must be forward or backward, got {c['direction']!r}")
+    if name == "ends" and ("below" in c) == ("above" in c):
+        raise InteractError(f"{where}: give one of `below` or `above`")
 
 
 def listed(x) -> list[str]:

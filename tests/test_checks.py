@@ -13,7 +13,7 @@ def test_both_kinds_are_checked_alike():
                     kind="motion")
     for kind, bad, pattern in [
         ("pose", {"check": "teleport"}, r"check #0: unknown check 'teleport' \(known: distance, "),
-        ("motion", {"check": "teleport"}, r"check #0: unknown check 'teleport' \(known: hand_peaks, "),
+        ("motion", {"check": "teleport"}, r"check #0: unknown check 'teleport' \(known: ends, hand_peaks, "),
         ("pose", {"check": "relation", "body_part": "hands"}, r"check #0 \(relation\): missing field\(s\) object_part"),
         ("motion", {"check": "hand_peaks", "count": 2.5}, r"`count` must be a whole number"),
         ("motion", {"check": "path", "shape": "circle", "radius": 2}, r"`radius` must be \[min, max\]"),

@@ -14,6 +14,7 @@ import numpy as np
 
 from interact.errors import InteractError
 
+ROOMY = 1.5       # metres of clearance beyond which a region is roomy enough for any walk (then size decides)
 CELL = 0.05          # metres per grid cell
 BODY_RADIUS = 0.32  # clearance a walking body needs around its centre line at chest and head height
 FOOT_REACH = 0.28    # no higher top than a stair's rise within this distance of a walker's centre line
@@ -34,22 +35,31 @@ class FloorMap:
 
     @property
     def clearance(self) -> np.ndarray:
-        """(nx, ny) metres from each free cell to the nearest cell that is not free."""
+        """(nx, ny) metres from each free cell to the nearest cell that is not free (the floor
+        ends at the map's edge)."""
         if getattr(self, "_clearance", None) is None:
             from scipy.ndimage import distance_transform_edt
 
-            self._clearance = distance_transform_edt(self.free) * self.cell
+            self._clearance = distance_transform_edt(np.pad(self.free, 1))[1:-1, 1:-1] * self.cell
         return self._clearance
 
     @property
     def main(self) -> np.ndarray:
-        """(nx, ny) bool: the largest connected region of free cells (where walks can go)."""
+        """(nx, ny) bool: the roomiest connected region of free cells (where walks can go): the
+        one with the most clearance, then the largest (a floor that runs on outside a room's
+        walls leaves a narrow ring larger than the room)."""
         if getattr(self, "_main", None) is None:
             from scipy.ndimage import label
+            from scipy.ndimage import maximum as region_max
 
             lab, n = label(self.free, structure=np.ones((3, 3)))
-            sizes = np.bincount(lab.ravel())[1:] if n else np.zeros(0)
-            self._main = lab == (1 + int(np.argmax(sizes))) if n else self.free.copy()
+            if not n:
+                self._main = self.free.copy()
+            else:
+                sizes = np.bincount(lab.ravel())[1:]
+                room = np.round(np.asarray(region_max(self.clearance, lab, np.arange(1, n + 1))), 1)
+                best = max(range(n), key=lambda k: (min(room[k], ROOMY), sizes[k]))
+                self._main = lab == 1 + best
         return self._main
 
     def in_main(self, xy) -> bool:
@@ -221,11 +231,12 @@ def _round_corners(pts: np.ndarray, iters: int = 2) -> np.ndarray:
 
 
 def circle(fm: FloorMap, start, heading: float, clockwise: bool, radius: float | None = None,
-           n: int = 64) -> np.ndarray:
+           n: int = 64, sweep: float = 1.0) -> np.ndarray:
     """A full circle (n+1, 2) through `start`, tangent to `heading` (radians, from +X), turning
-    right when `clockwise` (seen from above). Tries radii from 1.5 m (or `radius`) within
-    1-3 m, then other headings, until the whole circle is on free floor."""
+    right when `clockwise` (seen from above); `sweep` < 1: that part of it (an arc). Tries radii
+    from 1.5 m (or `radius`) within 1-3 m, then other headings, until the whole circle is on free floor."""
     start = np.asarray(start, float)
+    n = max(8, int(round(n * sweep)))
     radii = [radius] if radius else [1.5, 1.25, 1.0, 1.75, 2.0, 2.5, 3.0]
     headings = [heading + k * math.pi / 4 for k in (0, 1, -1, 2, -2, 3, -3, 4)]
     sign = -1.0 if clockwise else 1.0
@@ -235,7 +246,7 @@ def circle(fm: FloorMap, start, heading: float, clockwise: bool, radius: float |
             left = np.array([-f[1], f[0]])
             centre = start + sign * r * left
             a0 = math.atan2(*(start - centre)[::-1])
-            ang = a0 + sign * np.linspace(0, 2 * math.pi, n + 1)
+            ang = a0 + sign * np.linspace(0, 2 * math.pi * sweep, n + 1)
             pts = centre + r * np.stack([np.cos(ang), np.sin(ang)], 1)
             line = np.concatenate([np.linspace(pts[i], pts[i + 1], 4) for i in range(n)])
             if fm.is_free(line).all():

@@ -5,7 +5,6 @@ with what the trajectory optimiser must hold (feet targets, planted flags, pinne
 from __future__ import annotations
 
 import math
-import re
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -198,8 +197,10 @@ class Planner:
         text, obj = self.prompt(step, verb)
         return self.opt.state(text, obj)
 
-    def start_state(self, first) -> State:
-        """Where the motion begins: the state the first step starts from, else standing."""
+    def start_state(self, first, steps=()) -> State:
+        """Where the motion begins: the state the first step starts from, else standing (in the
+        open when no step names an object)."""
+        steps = list(steps) or [first]
         verb = first.start
         if verb is None and first.verb == "stand_up" and first.object is not None:
             for cand in ("ride", "sit_down", "lie_down"):
@@ -212,6 +213,10 @@ class Planner:
             return self.key_state(first, verb)
         s = self.opt.state("standing", None)
         xy = feet_xy(self.k, s.params)
+        if all(st.object is None for st in steps) and self.fm.main.any():
+            xy, h = self._open_start(steps, xy, heading(self.k.joints(s.params)))
+            s = anchor(self.k, s, xy, h)
+            return self.place_upright(s, s.params)
         if not self.fm.in_main(xy) or self.fm.clearance_at(xy)[0] < ROOM:
             # behind a wall (walks could not leave), or too near one to wave an arm: the nearest roomy spot
             ij = np.argwhere(self.fm.main & (self.fm.clearance >= ROOM))
@@ -221,10 +226,43 @@ class Planner:
             s = anchor(self.k, s, pts[np.argmin(np.linalg.norm(pts - xy, axis=1))], heading(self.k.joints(s.params)))
         return self.place_upright(s, s.params)    # and clear of walls and objects
 
+    def _open_start(self, steps, xy, h) -> tuple[np.ndarray, float]:
+        """Where a motion about the body alone starts: the floor's most open spot, facing the way
+        the first straight walk has the longest run (walking back from there first); a circle
+        starts in the middle."""
+        ij = np.argwhere(self.fm.main)
+        clear = self.fm.clearance[ij[:, 0], ij[:, 1]]
+        best = self.fm.point(ij[clear >= clear.max() - 1e-6])
+        centre = best[np.argmin(np.linalg.norm(best - xy, axis=1))]
+        walk = next((st for st in steps if st.entry["kind"] == "locomotion"), None)
+        if walk is not None and walk.shape == "circle":     # a circle round the open spot
+            sign = -1.0 if walk.clockwise else 1.0
+            r = min(walk.distance or 1.25, max(float(clear.max()) - 0.1, 0.5))
+            start = centre - sign * r * np.array([-math.sin(h), math.cos(h)])
+            return (start, h) if self.fm.is_free(start[None])[0] else (centre, h)
+        if walk is None or walk.goal:
+            return centre, h
+        offset = {"backward": math.pi, "left": math.pi / 2, "right": -math.pi / 2}.get(walk.direction, 0.0)
+        ts = np.arange(0.0, 12.0, self.fm.cell)
+        runs = []
+        for k in range(8):
+            hd = h + k * math.pi / 4
+            f = np.array([math.cos(hd), math.sin(hd)])
+            behind = centre[None] - ts[:, None] * f
+            ok = self.fm.is_free(behind) & (self.fm.clearance_at(behind) >= ROOM)
+            back = ts[int(np.argmin(ok)) - 1] if not ok.all() else ts[-1]
+            start = centre - back * f
+            ahead = self.fm.is_free(start[None] + ts[:, None] * f)
+            run = ts[int(np.argmin(ahead)) - 1] if not ahead.all() else ts[-1]
+            runs.append((round(run, 2), -k, start, hd))
+        run, _, start, hd = max(runs, key=lambda r: (r[0], r[1]))
+        return start, hd - offset
+
     # -- building ----------------------------------------------------------------------------
 
     def build(self, steps) -> Timeline:
-        self.state = self.start_state(steps[0])
+        self.state = self.start_state(steps[0], steps)
+        self.origin = feet_xy(self.k, self.state.params)     # where "goes back to the start" goes
         start, end = self.tl.hold(self.state, 0.5, pin=4.0)
         self.tl.segments.append(Segment(-1, "start", "hold", start, end, self.state.label,
                                         keys=[(end - 1, None, self.state)]))
@@ -284,10 +322,34 @@ class Planner:
         xy0 = feet_xy(self.k, cur)
         final_feet, final_h = None, None
         shape = step.shape
-        if shape == "circle":
-            route = path.circle(self.fm, xy0, h0, step.clockwise, step.distance)
+        # "walks backwards", "a step to the left": the path goes that way, the body keeps its facing
+        offset = {"backward": math.pi, "left": math.pi / 2, "right": -math.pi / 2}.get(step.direction, 0.0)
+        entry = dict(step.entry)
+        if step.direction in ("left", "right"):      # side steps: short, so the feet never cross
+            entry["step"] = min(float(entry.get("step", 0.72)), 0.3)
+        strides = step.strides or entry.get("strides")
+        distance = step.distance
+        if distance is None and strides and (step.strides or (shape is None and step.object is None)):
+            distance = strides * float(entry.get("step", 0.72)) * self.k.leg_length
+        if step.goal == "start":
+            away = self.origin - xy0
+            if np.linalg.norm(away) < 0.3:       # already there
+                return
+            back = math.atan2(away[1], away[0])
+            if abs((back - h0 + math.pi) % (2 * math.pi) - math.pi) > math.radians(100):   # turn round first
+                self.turn(i, step, math.degrees((back - h0 + math.pi) % (2 * math.pi) - math.pi))
+                cur = self.tl.last()
+                h0, xy0 = heading(self.k.joints(cur)), feet_xy(self.k, cur)
+            route = path.plan(self.fm, xy0, self.origin)
+        elif shape == "circle":
+            sweep = getattr(step, "sweep", 1.0)
+            radius = step.distance
+            if radius is None and step.strides and sweep < 1:   # "a quarter circle with 4 steps"
+                radius = float(np.clip(distance / (2 * math.pi * sweep), 0.5, 3.0))
+            route = path.circle(self.fm, xy0, h0, step.clockwise, radius, sweep=sweep)
+            shape = "circle" if sweep >= 1 else "arc"
         elif shape == "line" or (step.object is None and shape is None):
-            route = path.line(self.fm, xy0, h0, step.distance)
+            route = path.line(self.fm, xy0, h0 + offset, distance)
         else:
             goal = None
             if nxt is not None and nxt.entry["kind"] == "state" and nxt.object == step.object:
@@ -307,15 +369,16 @@ class Planner:
         if _length(route) < 0.15:          # already there
             return
         hands = {key: cur[key] for key in ("left_hand_pose", "right_hand_pose") if key in cur}
-        w = gait.walk(self.k, self.fm, route, step.entry, self.fps, h0, final_feet, final_h, hands,
-                      start_feet=self.tl.last_feet()[1])
+        w = gait.walk(self.k, self.fm, route, entry, self.fps, h0, final_feet, final_h, hands,
+                      start_feet=self.tl.last_feet()[1], facing=-offset)
         # begin from the current body exactly: blend the first frames from it
         start, end = self.tl.add(w.frames, w.planted, w.ankle, w.toe)
         seg = Segment(i, step.verb, "locomotion", start, end, step.text, path=route,
                       info={"cadence_steps_per_min": round(w.cadence, 1), "speed_m_s": round(w.speed, 3),
                             "step_length_m": round(w.step_length, 3), "path_length_m": round(_length(route), 3),
                             "shape": shape, "clockwise": step.clockwise if shape == "circle" else None,
-                            "goal_object": step.object})
+                            "goal_object": step.object, "direction": step.direction or "forward",
+                            "goal": step.goal})
         self.tl.segments.append(seg)
         self._blend_in(start, cur)
         last = self.tl.last()
@@ -475,6 +538,11 @@ class Planner:
         keys = step.entry["keys"]
         per = float(step.entry.get("seconds", 1.0)) / len(keys)
         key_params = [self._key_params(base, key, step.side) for key in keys]
+        travel = self._travel(step)
+        if travel is not None:        # "jumps forward": from the first airborne key on, further on
+            first = next((k for k, key in enumerate(keys) if key.get("lift")), len(keys))
+            for params in key_params[first:]:
+                params["transl"][:2] += travel
         seg_start = self.tl.n
         marks = []
         prev, prev_planted = cur, self.tl.grounded(cur)
@@ -502,10 +570,21 @@ class Planner:
                     for f in range(max(0, frame - 3), frame + 1 + int(float(key.get("hold", 0)) * self.fps)):
                         self.tl.reach.append((f, joint, floor + float(height)))
                 prev, prev_planted = params, want
+        if travel is not None:
+            cur = {k: v.copy() for k, v in cur.items()}
+            cur["transl"][:2] += travel
         self.tl.transition(prev, cur, per, prev_planted & self.tl.grounded(cur), pin_end=2.0)
         self.tl.segments.append(Segment(i, step.verb, "cycle", seg_start, self.tl.n, step.text, keys=marks,
                                         info={"count": step.count, "side": step.side}))
         self.state = State(cur, "standing", label=f"after {step.text}")
+
+    def _travel(self, step) -> np.ndarray | None:
+        """(2,) how far a travelling cycle ("jumps forward") moves the body, or None."""
+        if not step.entry.get("travels") or not getattr(step, "direction", None):
+            return None
+        offset = {"forward": 0.0, "backward": math.pi, "left": math.pi / 2, "right": -math.pi / 2}[step.direction]
+        h = heading(self.k.joints(self.tl.last())) + offset
+        return float(step.entry["travels"]) * np.array([math.cos(h), math.sin(h)], np.float32)
 
     def _key_params(self, base: State, key: dict, side: str | None) -> dict:
         """A cycle key: the base pose with the key's joints set, placed on the planted feet."""
@@ -528,14 +607,11 @@ class Planner:
         p["transl"][2] += support - min(v[soles, 2].min(), v[:, 2].min())
         return p
 
-    def turn(self, i: int, step) -> None:
+    def turn(self, i: int, step, degrees: float | None = None) -> None:
         cur = self.tl.last()
         h0 = heading(self.k.joints(cur))
-        turn = math.pi
-        if re.search(r"\bleft\b", step.text):
-            turn = math.pi / 2
-        elif re.search(r"\bright\b", step.text):
-            turn = -math.pi / 2
+        degrees = degrees if degrees is not None else getattr(step, "degrees", None)
+        turn = math.pi if degrees is None else math.radians(degrees)
         xy0 = feet_xy(self.k, cur)
         f = np.array([math.cos(h0 + turn), math.sin(h0 + turn)])
         route = np.stack([xy0, xy0 + 0.15 * f])
@@ -551,6 +627,9 @@ class Planner:
 
 
 def _joints_named(pose: dict, side: str | None) -> list[str]:
+    if side == "both":   # the left joints on both sides (see keystates.table_pose)
+        both = {(f"both_{k[5:]}" if k.startswith("left_") else k): v for k, v in pose.items() if not k.startswith("right_")}
+        return _joints_named(both, None)
     out = []
     for key in pose:
         names = [f"left_{key[5:]}", f"right_{key[5:]}"] if key.startswith("both_") else [key]

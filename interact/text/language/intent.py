@@ -47,6 +47,7 @@ class Intent:
     suggestions: dict[str, list[str]] = field(default_factory=dict)   # not understood -> nearest actions
     posecodes: list[dict] = field(default_factory=list)     # {id, clause}: asked by a rule ("held wide")
     pose_score: object = field(default=None, repr=False, compare=False)   # the pose phrases' TextScore
+    clauses: list[dict] = field(default_factory=list)       # {clause, read_as}: how each clause was read
 
     def to_dict(self) -> dict:
         d = asdict(self)

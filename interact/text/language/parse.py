@@ -82,6 +82,7 @@ class _State:
     before: set[str] = field(default_factory=set)      # ... and the one before it (for the clause now read)
     all_places: set[str] = field(default_factory=set)  # objects named only as where the body is ("at the table")
     wide: list[str] = field(default_factory=list)       # clauses with a spreading word ("held wide")
+    codes: set[str] = field(default_factory=set)        # posecodes the pose phrases select
 
 
 # ---------------------------------------------------------------------------------------------
@@ -219,6 +220,15 @@ def _body_on_body(p: Matcher, st: _State, c: _Clause) -> bool:
     return False
 
 
+def _kept_apart(p: Matcher, st: _State, c: _Clause) -> bool:
+    """ "the right foot lifted off the ground": a body part kept from what it names is a pose phrase,
+    no contact."""
+    if not (c.bodies and c.objs) or any(preposition(c.tokens, o.start) != "apart" for o in c.objs):
+        return False
+    st.intent.pose_phrases.append(c.text)
+    return True
+
+
 def _explicit_contact(p: Matcher, st: _State, c: _Clause) -> bool:
     """ "hands on the piano keys": a relation per subject body part, plus the affordance it belongs to."""
     if not (c.bodies and c.objs):
@@ -313,20 +323,30 @@ def _pose_or_unknown(p: Matcher, st: _State, c: _Clause) -> bool:
     return True
 
 
+# what each clause step reads a clause as, for `interact parse`
+_READ_AS = {"_action_naming_things": "action", "_negated": "negated pose phrase", "_names_missing_object": "names a missing object",
+            "_body_on_body": "pose phrase (body on body)", "_kept_apart": "pose phrase (kept off an object)",
+            "_explicit_contact": "contact", "_affordance": "affordance", "_stated_posture": "posture",
+            "_pose_or_unknown": "pose phrase"}
+
 _CLAUSE_STEPS = (_note_props, _action_naming_things, _warn_missing, _self_contact, _negated, _names_missing_object,
-                 _remember_objects, _body_on_body, _explicit_contact, _affordance, _stated_posture, _pose_or_unknown)
+                 _remember_objects, _body_on_body, _kept_apart, _explicit_contact, _affordance, _stated_posture, _pose_or_unknown)
 
 
 # ---------------------------------------------------------------------------------------------
 # after the clauses
 
 def _find_actions(st: _State) -> list:
-    """Library actions the pose phrases name; their postures are implied (a stated one wins)."""
+    """Library actions the pose phrases name; their postures, and those of whole-body posecodes
+    (a lunge, a bow), are implied (a stated one wins)."""
     if not st.intent.pose_phrases:
         return []
-    found = TextScore.from_phrases(st.intent.pose_phrases).actions
-    st.implied += [p for p in (ACTIONS()[a.action].body_posture for a in found) if p]
-    return found
+    ts = TextScore.from_phrases(st.intent.pose_phrases)
+    st.codes = {i for sel in ts.posecodes if not sel.negated and sel.mode == "all" for i in sel.ids}
+    st.implied += [p for p in (ACTIONS()[a.action].body_posture for a in ts.actions) if p]
+    st.implied += [posture for sel in ts.posecodes for i in sel.ids for prefix, posture in T.POSECODE_POSTURES
+                   if i.startswith(prefix) and not sel.negated]
+    return ts.actions
 
 
 def _accept_actions(st: _State, found: list) -> None:
@@ -427,6 +447,20 @@ def _merge_relations(st: _State) -> list[Relation]:
     return relations
 
 
+def _one_foot(p: Matcher, st: _State, relations: list[Relation]) -> list[Relation]:
+    """ "balancing on the left foot with the right foot lifted off the ground": the body stands on
+    the one sole the pose phrases leave down."""
+    if "floor.surface" not in p.s.parts or any(family(r.body_part) in ("foot", "sole", "leg") for r in relations):
+        return []
+    down = {s for s in ("left", "right") if f"standing_on_{s}_leg" in st.codes}
+    down |= {o for s, o in (("left", "right"), ("right", "left")) if f"{s}_leg_raised" in st.codes
+             or f"{s}_knee_raised" in st.codes or f"{s}_foot_raised" in st.codes}
+    if len(down) != 1:
+        return []
+    side = down.pop()
+    return [Relation(f"{side}_sole", "floor.surface", "on", "(standing on one foot)", 1.0, "posture")]
+
+
 def _support(p: Matcher, intent: Intent, relations: list[Relation], prompt: str, places=frozenset()) -> list[Relation]:
     """Relations a posture needs and the prompt did not give: standing-like -> soles on the
     floor; sitting / lying / riding -> the best matching affordance with that posture, else the floor."""
@@ -489,19 +523,27 @@ def _parse(p: Matcher, prompt: str) -> Intent:
     if not clauses:
         raise InteractError(f"the prompt {prompt!r} has no words: pass a sentence such as 'sitting on the bench'")
     embs = p.encode([c for c, _, _ in clauses])
+    said: dict = {}
     for (text, tokens, mentions), emb in zip(clauses, embs):
+        new = _references(text, tokens, mentions, said)
+        if new != text and len(again := p.clauses(new)) == 1:
+            (text, tokens, mentions), emb = again[0], p.encode([new])[0]
+        _remember(said, tokens, mentions)
         c = _read_clause(p, text, tokens, mentions, emb)
         if set(tokens) & WIDE:
             st.wide.append(text)
         for step in _CLAUSE_STEPS:
             if step(p, st, c):
                 break
+        st.intent.clauses.append({"clause": text, "read_as": _READ_AS.get(step.__name__, "pose phrase")
+                                  if text not in st.intent.unknown else "not understood"})
     found = _find_actions(st)
     _choose_posture(st)
     _accept_actions(st, found)
     _settle_tentative(st)
     relations = _merge_relations(st)
     _held_wide(st, relations)
+    relations += _one_foot(p, st, relations)
     if not st.support_blocked:
         relations += _support(p, st.intent, relations, prompt, st.all_places)
     seen = set()
@@ -511,7 +553,50 @@ def _parse(p: Matcher, prompt: str) -> Intent:
             seen.add(key)
             st.intent.relations.append(r)
     _note_ambiguous(p, st.intent, prompt)
+    for c in st.intent.clauses:   # pose phrases the pose vocabulary does not know
+        if c["read_as"] == "pose phrase" and c["clause"] in st.intent.suggestions:
+            c["read_as"] = "not understood"
     return st.intent
+
+
+PRONOUNS = ("them", "they")   # "it" is more often a thing than a body part
+
+
+def _references(text: str, tokens: list[str], mentions: list[Mention], said: dict) -> str:
+    """A clause with its references filled in from the clauses before: "places them on the back of
+    his head" (them: the hands named before), "both arms straight and symmetrically apart at the
+    shoulders' level" (the second part is about the arms too). `said`: the last plural body part
+    named, and the last clause's subject."""
+    words = WORD.findall(text.lower())
+    if said.get("plural") and (pron := next((w for w in PRONOUNS if w in words), None)):
+        return re.sub(rf"\b{pron}\b", said["plural"], text, count=1, flags=re.IGNORECASE)
+    if said.get("subject") is None or _subject(tokens, mentions) or not tokens or tokens[0] in V.STOPWORDS:
+        return text
+    if tokens[0].endswith("s") and not tokens[0].endswith("ss"):   # "does a backflip": a new predicate
+        return text
+    if any(m.kind != "body" for m in mentions) or any(t.endswith("ing") or t in V.NEGATION for t in tokens):
+        return text
+    return f"{said['subject']} {text}"
+
+
+def _remember(said: dict, tokens: list[str], mentions: list[Mention]) -> None:
+    bodies = [m for m in mentions if m.kind == "body"]
+    said["subject"] = _subject(tokens, mentions)
+    for m in bodies:
+        if m.plural or m.side == "both":
+            said["plural"] = _phrase(m)
+
+
+def _subject(tokens: list[str], mentions: list[Mention]) -> str | None:
+    """The body part a clause begins with ("both arms straight"), as words."""
+    content = [k for k, t in enumerate(tokens) if t not in V.STOPWORDS]
+    first = next((m for m in mentions if m.kind == "body"), None)
+    return _phrase(first) if first and content and first.start <= content[0] < first.end else None
+
+
+def _phrase(m: Mention) -> str:
+    side = {"left": "the left ", "right": "the right ", "both": "both "}.get(m.side, "the ")
+    return side + m.text
 
 
 def parse(prompt: str, scene=None, encoder=None) -> Intent:
