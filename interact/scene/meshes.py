@@ -70,11 +70,23 @@ def check_mesh_path(path: Path, context: str) -> Path:
     return path
 
 
+def _load(path: Path, context: str, force: str):
+    """trimesh's load, with web glTF (meshopt-compressed, quantized) decoded first."""
+    if path.suffix.lower() in (".glb", ".gltf"):
+        from interact.scene.gltf import open_gltf
+
+        plain = open_gltf(path, context)
+        if plain is not None:
+            return trimesh.load(plain, file_type="glb", force="scene")
+    return trimesh.load(str(path), force=force, process=True)
+
+
 def load_mesh(path: Path, context: str) -> trimesh.Trimesh:
     """The whole file as one mesh (a glTF scene's nodes are flattened with their transforms)."""
     try:
-        loaded = trimesh.load(str(path), force="scene" if path.suffix.lower() in (".glb", ".gltf") else "mesh",
-                              process=True)
+        loaded = _load(path, context, "scene" if path.suffix.lower() in (".glb", ".gltf") else "mesh")
+    except InteractError:
+        raise
     except Exception as exc:  # trimesh raises many kinds
         raise InteractError(f"{context}: cannot read mesh {path} ({type(exc).__name__}: {exc})") from None
     mesh = loaded.dump(concatenate=True) if isinstance(loaded, trimesh.Scene) else loaded
@@ -86,7 +98,9 @@ def load_mesh(path: Path, context: str) -> trimesh.Trimesh:
 def gltf_nodes(path: Path, context: str) -> dict[str, trimesh.Trimesh]:
     """Each geometry node of a glTF file, in world (file) coordinates, keyed by node name."""
     try:
-        scene = trimesh.load(str(path), force="scene")
+        scene = _load(path, context, "scene")
+    except InteractError:
+        raise
     except Exception as exc:
         raise InteractError(f"{context}: cannot read {path} ({type(exc).__name__}: {exc})") from None
     out = {}
