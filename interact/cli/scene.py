@@ -19,6 +19,8 @@ def add_placement(p) -> None:
                                    "(default: guessed from its size)")
     p.add_argument("--on-floor", action="store_true", default=None,
                    help="move a mesh file down (or up) so the floor it stands on is at z = 0")
+    p.add_argument("--floor", type=float, metavar="Z",
+                   help="a mesh file's floor is at height Z (metres, after --up/--scale) instead of the one found")
 
 
 def load_scene(name, args):
@@ -28,7 +30,7 @@ def load_scene(name, args):
     from interact.scene import Scene
 
     scene = Scene.load(name, up=getattr(args, "up", None), scale=getattr(args, "scale", None),
-                       on_floor=getattr(args, "on_floor", None))
+                       on_floor=getattr(args, "on_floor", None), floor=getattr(args, "floor", None))
     for o in scene.objects:
         for note in o.notes:
             print(f"interact: {note}", file=sys.stderr)

@@ -12,14 +12,14 @@ import trimesh
 
 from interact.errors import InteractError
 from interact.scene.affordance import CONTACT_KINDS, POSTURES, Affordance, Contact
-from interact.scene.meshes import (UP_AXES, check_mesh_path, clean, gltf_nodes, guess_scale, guess_up, load_mesh,
-                                   node_mesh, to_solids, up_rotation, walk_in)
+from interact.scene.meshes import (UP_AXES, check_mesh_path, clean, gltf_nodes, load_mesh, node_mesh, to_solids,
+                                   up_rotation, walk_in)
 from interact.scene.sdf import DEFAULT_VOXEL, Solid
 from interact.scene.spec import LDict, line_of, where
 
 NAME_RE = re.compile(r"^[A-Za-z_][A-Za-z0-9_\-]*$")
 OBJECT_KEYS = {"name", "type", "mesh", "position", "yaw", "params", "scale", "up", "front", "parts",
-               "affordances", "sdf_voxel", "on_floor", "inside", "discover"}
+               "affordances", "sdf_voxel", "on_floor", "inside", "discover", "floor"}
 
 
 def rot_z(yaw_deg: float) -> np.ndarray:
@@ -52,6 +52,7 @@ class SceneObject:
     fronts: dict[str, tuple] = field(default_factory=dict)  # part -> (front, facing), world, where a part has its own
     notes: list[str] = field(default_factory=list)          # what loading decided (units, up axis, floor, parts)
     floor: float | None = None                  # world z of a standing floor found in the mesh (rooms)
+    ground: float | None = None                 # world z a mesh stands on (its floor, else its grounded pieces)
     walk_in: bool = False                       # a room or shelter: people go inside it
 
     def sdf_solids(self, keys=None) -> list[Solid]:
@@ -173,7 +174,8 @@ def build_object(raw, path, base, TYPES, taken, pending=None) -> SceneObject:
         extra = dict(body=m["body"], inside=m["inside"], classes=m["classes"], notes=m["notes"], walk_in=m["walk_in"],
                      fronts={k: (np.round(R @ a, 12) + 0.0, np.round(R @ b, 12) + 0.0)
                              for k, (a, b) in m["fronts"].items()},
-                     floor=None if m["floor"] is None else float(m["floor"] + position[2]))
+                     floor=None if m["floor"] is None else float(m["floor"] + position[2]),
+                     ground=None if m["ground"] is None else float(m["ground"] + position[2]))
     affs += _user_affordances(raw, name, path, solids, pending)
 
     parts_world, display = {}, (m.get("display") or {}) if tname == "mesh" else {}
@@ -263,8 +265,12 @@ def _mesh_parts(raw, name, path, base) -> dict:
         meshes[k].apply_transform(T)
     label = f"{where(path, raw)}: {name}"
     inside = str(raw.get("inside", "auto"))
-    out = dict(normals=normals, affordances=[], facing=None, fronts={}, classes={}, floor=None, notes=notes,
-               walk_in=False)
+    out = dict(normals=normals, affordances=[], facing=None, fronts={}, classes={}, floor=None, ground=None,
+               notes=notes, walk_in=False)
+    given = raw.get("floor")
+    if given is not None and (isinstance(given, bool) or not isinstance(given, (int, float))):
+        raise InteractError(f"{where(path, raw, 'floor')}: `floor` of a mesh object is the z (metres) of its floor, "
+                            f"got {given!r}")
     discover_ok = raw.get("discover", not parts and not raw.get("affordances"))
     if discover_ok and list(meshes) == ["mesh"]:
         from interact.scene.discover import cached_discover
@@ -272,7 +278,7 @@ def _mesh_parts(raw, name, path, base) -> dict:
         whole = clean(meshes["mesh"])
         out["walk_in"] = walk_in(whole)
         body, out["inside"] = to_solids(whole, label, inside)
-        found = cached_discover(whole, out["walk_in"])
+        found = cached_discover(whole, out["walk_in"], None if given is None else float(given))
         solids, rest = {}, np.ones(len(whole.faces), bool)
         for k, faces in found.parts.items():
             rest[faces] = False
@@ -285,6 +291,7 @@ def _mesh_parts(raw, name, path, base) -> dict:
         else:
             normals.pop(f"{name}.mesh", None)
         out.update(solids=solids, body=body, display=display, facing=found.facing, floor=found.floor,
+                   ground=found.ground,
                    affordances=[a.qualified(name) for a in found.affordances],
                    fronts={f"{name}.{k}": v for k, v in found.fronts.items()},
                    classes={f"{name}.{k}": v for k, v in found.classes.items()})
@@ -295,29 +302,36 @@ def _mesh_parts(raw, name, path, base) -> dict:
             solids[f"{name}.{pname}"], method = to_solids(pm, f"{label}.{pname}", inside)
             methods.add(method)
         out.update(solids=solids, body=[], inside="+".join(sorted(methods)))
+        if given is not None:
+            out["floor"] = out["ground"] = float(given)
     on_floor = raw.get("on_floor", False)
     if not isinstance(on_floor, bool):
         raise InteractError(f"{where(path, raw, 'on_floor')}: `on_floor` is true or false, got {on_floor!r}")
     if on_floor:   # the standing floor (or the lowest point) to z = 0
         every = {id(x.mesh): x.mesh for ss in out["solids"].values() for x in ss}
         every |= {id(x.mesh): x.mesh for x in out["body"]} | {id(v): v for v in out.get("display", {}).values()}
-        z = out["floor"] if out["floor"] is not None else min(v.bounds[0, 2] for v in every.values())
+        z = out["ground"] if out["ground"] is not None else min(v.bounds[0, 2] for v in every.values())
         for v in every.values():
             v.apply_translation([0.0, 0.0, -z])
         out["floor"] = None if out["floor"] is None else 0.0
+        out["ground"] = None if out["ground"] is None else 0.0
         notes.append(f"{name}: moved {-z:+.3f} m in z to stand on the floor")
     return out
 
 
 def placement(raw, mesh: trimesh.Trimesh, main: Path | None, name: str, path) -> tuple[np.ndarray, list[str]]:
     """The 4x4 transform that puts a user mesh in metres, +Z up, and one line for each guess made."""
+    from interact.scene.placement import guess_scale, guess_up
+
     notes = []
     up = raw.get("up")
     if up is None or str(up) == "auto":
-        up, why = guess_up(main)
+        up, why = guess_up(mesh, main, name, up_rotation)
         if up != "z":
             notes.append(f"{name}: read as {up.upper()}-up ({why}); turned to +Z up (give --up z / `up: z` if it "
                          "now lies on its side)")
+        elif main is not None and main.suffix.lower() in (".glb", ".gltf", ".obj"):
+            notes.append(f"{name}: read as Z-up ({why}); give --up y / `up: y` if it now lies on its side")
     if str(up).lower() not in UP_AXES:
         raise InteractError(f"{where(path, raw, 'up')}: up axis {up!r} is not one of {', '.join(UP_AXES)} or auto "
                             "(--up / `up:`)")
@@ -326,10 +340,9 @@ def placement(raw, mesh: trimesh.Trimesh, main: Path | None, name: str, path) ->
     m.apply_transform(R)
     scale = raw.get("scale")
     if scale is None or str(scale) == "auto":
-        scale, unit = guess_scale(m)
-        if unit != "m":
-            notes.append(f"{name}: {m.extents[2]:.0f} units tall, read as {unit}: scaled by {scale:g} to metres "
-                         "(give --scale 1 / `scale: 1` to keep its units)")
+        scale, why = guess_scale(m, name)
+        if scale != 1.0:
+            notes.append(f"{name}: {why} (give --scale 1 / `scale: 1` to keep its units)")
     try:
         scale = float(scale)
     except (TypeError, ValueError):
@@ -386,9 +399,12 @@ def _user_affordances(raw, name, path, own_parts, pending) -> list[Affordance]:
 def floor_object(floor, objects, path, spec, at_bottom: bool) -> SceneObject:
     from interact.scene.library import TYPES
 
+    if isinstance(floor, (int, float)) and not isinstance(floor, bool):
+        floor = {"height": float(floor)}
     cfg = floor if isinstance(floor, dict) else {}
     if floor is not True and not isinstance(floor, dict):
-        raise InteractError(f"{where(path, spec, 'floor')}: `floor` is true, false or {{height: H, size: [X, Y]}}")
+        raise InteractError(f"{where(path, spec, 'floor')}: `floor` is true, false, a height Z or "
+                            "{height: H, size: [X, Y]}")
     unknown = set(cfg) - {"height", "size"}
     if unknown:
         raise InteractError(f"{where(path, spec, 'floor')}: unknown floor key {sorted(unknown)[0]!r} (height, size)")
@@ -399,7 +415,9 @@ def floor_object(floor, objects, path, spec, at_bottom: bool) -> SceneObject:
     else:
         lo, hi = np.array([-2.0, -2.0, 0.0]), np.array([2.0, 2.0, 0.0])
     found = [o.floor for o in objects if o.floor is not None]   # a room's own floor, where people stand
-    height = float(cfg.get("height", max(found) if found else (lo[2] if at_bottom else 0.0)))
+    grounds = [o.ground for o in objects if o.ground is not None]   # where a lone mesh stands
+    bottom = min(grounds) if grounds else lo[2]
+    height = float(cfg.get("height", max(found) if found else (bottom if at_bottom else 0.0)))
     center = np.array([(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, 0.0])
     size = cfg.get("size") or [max(4.0, hi[0] - lo[0] + 3.0), max(4.0, hi[1] - lo[1] + 3.0)]
     raw = LDict(name="floor", type="floor", position=[float(center[0]), float(center[1]), 0.0],

@@ -52,6 +52,10 @@ NOUNS = {
 }
 
 
+# kinds of support a prompt may name by any of their words when a mesh has only one of them
+FAMILIES = {"seating": ("seat", "armchair", "bench", "sofa"), "top": ("table", "counter"), "bed": ("bed",)}
+
+
 @dataclass
 class Patch:
     """A support surface: its faces, height, area and shape (principal axes in xy)."""
@@ -64,6 +68,7 @@ class Patch:
     half: np.ndarray             # (2,) half extents along the axes
     clearance: float
     cls: str = ""
+    affords: set = field(default_factory=set)    # "sit", "lie", "work": what a body can do on it
 
 
 @dataclass
@@ -76,6 +81,7 @@ class Discovery:
     fronts: dict[str, tuple[np.ndarray, np.ndarray]] = field(default_factory=dict)   # part -> (front, facing)
     affordances: list[Affordance] = field(default_factory=list)
     floor: float | None = None       # z of a standing floor found in the mesh
+    ground: float = 0.0              # z the mesh stands on: its floor, else where its grounded pieces touch down
     walk_in: bool = False
     facing: np.ndarray | None = None  # the object's usual facing (a chair's), None when it has none
 
@@ -84,13 +90,15 @@ class Discovery:
         for c in self.classes.values():
             counts[c] = counts.get(c, 0) + 1
         found = ", ".join(f"{n} {c}{'s' if n > 1 else ''}" for c, n in counts.items()) or "no surfaces"
-        return found + (f"; floor at z = {self.floor:.3f}" if self.floor is not None else "")
+        if self.floor is not None:
+            return found + f"; floor at z = {self.floor:.3f}"
+        return found + f"; stands at z = {self.ground:.3f}"
 
 
-DISCOVERY_VERSION = 1
+DISCOVERY_VERSION = 2
 
 
-def cached_discover(mesh: trimesh.Trimesh, walk_in: bool) -> Discovery:
+def cached_discover(mesh: trimesh.Trimesh, walk_in: bool, floor: float | None = None) -> Discovery:
     """`discover` through a disk cache keyed by the mesh's content (beside the SDF cache)."""
     import hashlib
     import json
@@ -99,7 +107,7 @@ def cached_discover(mesh: trimesh.Trimesh, walk_in: bool) -> Discovery:
 
     from interact.scene.sdf import cache_dir
 
-    h = hashlib.sha256(f"discover-v{DISCOVERY_VERSION}-{walk_in}".encode())
+    h = hashlib.sha256(f"discover-v{DISCOVERY_VERSION}-{walk_in}-{floor}".encode())
     h.update(np.round(np.asarray(mesh.vertices, np.float64) * 1e6).astype(np.int64).tobytes())
     h.update(np.asarray(mesh.faces, np.int64).tobytes())
     path = cache_dir().parent / "discover" / f"{h.hexdigest()[:40]}.npz"
@@ -109,11 +117,11 @@ def cached_discover(mesh: trimesh.Trimesh, walk_in: bool) -> Discovery:
                 return _from_arrays(z)
         except (OSError, ValueError, KeyError):
             pass   # a damaged cache file: discover again
-    found = discover(mesh, walk_in)
+    found = discover(mesh, walk_in, floor)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".tmp.npz")
     os.close(fd)
-    meta = dict(classes=found.classes, floor=found.floor, walk_in=found.walk_in,
+    meta = dict(classes=found.classes, floor=found.floor, ground=found.ground, walk_in=found.walk_in,
                 facing=None if found.facing is None else found.facing.tolist(),
                 normals={k: None if v is None else np.asarray(v).tolist() for k, v in found.normals.items()},
                 fronts={k: [np.asarray(a).tolist(), np.asarray(b).tolist()] for k, (a, b) in found.fronts.items()},
@@ -129,7 +137,7 @@ def _from_arrays(z) -> Discovery:
     import json
 
     meta = json.loads(str(z["meta"]))
-    out = Discovery(walk_in=bool(meta["walk_in"]), floor=meta["floor"],
+    out = Discovery(walk_in=bool(meta["walk_in"]), floor=meta["floor"], ground=float(meta["ground"]),
                     facing=None if meta["facing"] is None else np.asarray(meta["facing"], float))
     out.parts = {k: np.asarray(z[f"part_{i}"]) for i, k in enumerate(meta["parts"])}
     out.classes = dict(meta["classes"])
@@ -140,27 +148,38 @@ def _from_arrays(z) -> Discovery:
     return out
 
 
-def discover(mesh: trimesh.Trimesh, walk_in: bool) -> Discovery:
-    """Parts and affordances of `mesh` (object frame, metres, +Z up)."""
+def discover(mesh: trimesh.Trimesh, walk_in: bool, floor: float | None = None) -> Discovery:
+    """Parts and affordances of `mesh` (object frame, metres, +Z up); `floor`: the z of its floor
+    when the user says (the surfaces there are the floor)."""
     out = Discovery(walk_in=walk_in)
     normals = mesh.face_normals
     patches = _support_patches(mesh, normals)
-    lo, hi = mesh.bounds
-    footprint = float(np.prod(hi[:2] - lo[:2]))
-    floor = [p for p in patches if p.z <= lo[2] + 0.2 and p.clearance >= HEAD_ROOM and p.area >= 0.4 * footprint]
-    floor_z = lo[2]
-    if floor:
-        f = max(floor, key=lambda p: p.area)
-        out.floor, floor_z = f.z, f.z
+    bottoms = _piece_bottoms(mesh)
+    f = _floor_patch(mesh, patches, bottoms, walk_in)
+    if floor is not None:
+        out.floor = out.ground = floor
+        patches = [p for p in patches if abs(p.z - floor) > 0.03]
+    elif f is not None:
+        out.floor = out.ground = f.z
         patches = [p for p in patches if p is not f]
+    else:
+        out.ground = _standing_level(mesh, bottoms)
+    floor_z = out.ground
     taken = np.zeros(len(mesh.faces), bool)
     _classify(patches, floor_z)
     o3d_scene = _raycaster(mesh)
     found = []   # (class, patch, (backrest, armrests, facing) or None)
     for p in sorted((p for p in patches if p.cls), key=lambda p: -p.area):
         around = None
-        if p.cls in ("seat", "bench", "sofa", "bed", "perch") or (p.cls == "table" and p.half[1] < 0.225):
+        high_seat = p.cls == "table" and "sit" in p.affords
+        if p.cls in ("seat", "bench", "sofa", "bed", "perch") or (p.cls == "table" and p.half[1] < 0.225) or high_seat:
             back, arms, facing = _backrest(mesh, normals, p, taken)
+            if back is not None and high_seat and p.half[1] >= 0.225:
+                # a high seat with a back of its own (not a wall behind a desk): a chair
+                if mesh.triangles[back][:, :, 2].max() - p.z <= 1.0:
+                    p.cls = "seat"
+                else:
+                    back = None
             if back is not None:
                 around = (back, arms, facing)
                 if p.cls == "table":       # a narrow high plank against a wall: a perch bench
@@ -177,6 +196,11 @@ def discover(mesh: trimesh.Trimesh, walk_in: bool) -> Discovery:
         counts[NOUNS[cls][0]] = counts.get(NOUNS[cls][0], 0) + 1
     index: dict[str, int] = {}
     seat_facing = None
+    # a mesh that is one thing answers for any name of its kind ("the round armchair" on an egg chair)
+    family = {c: f for f, cs in FAMILIES.items() for c in cs}
+    per_family: dict[str, int] = {}
+    for cls, _, _ in found:
+        per_family[family.get(cls, cls)] = per_family.get(family.get(cls, cls), 0) + 1
     # steps are numbered from the bottom (step_1 the lowest), everything else by size
     found.sort(key=lambda f: (f[0] == "step", f[1].z if f[0] == "step" else -f[1].area))
     for cls, p, around in found:
@@ -192,12 +216,17 @@ def discover(mesh: trimesh.Trimesh, walk_in: bool) -> Discovery:
             continue
         taken[faces] = True
         out.parts[key], out.classes[key], out.normals[key] = faces, cls, np.array([0.0, 0.0, 1.0])
+        fam = family.get(cls)
+        nouns = _words(cls)
+        if not walk_in and fam and per_family[fam] == 1:
+            nouns = tuple(dict.fromkeys(nouns + tuple(w for c in FAMILIES[fam] for w in _words(c))))
+        out.affordances += _extra_affordances(key, cls, p.affords, numbered, nouns)
         if cls == "perch":
             f3 = np.append(around[2] if around else _open_side(o3d_scene, p, floor_z), 0.0)
             out.fronts[key] = (f3, f3)
             if around:
                 taken[around[0]] = True    # the wall behind is no one's backrest (it stays in the rest)
-            out.affordances += _surface_affordances(key, cls, numbered)
+            out.affordances += _surface_affordances(key, cls, numbered, nouns)
         elif cls in ("seat", "armchair", "bench", "sofa", "bed"):
             extra = {}
             if around is not None:
@@ -220,12 +249,12 @@ def discover(mesh: trimesh.Trimesh, walk_in: bool) -> Discovery:
                     out.fronts[bk] = (f3, f3)
                 if seat_facing is None:
                     seat_facing = f3
-            out.affordances += _seat_affordances(key, cls, extra, numbered)
+            out.affordances += _seat_affordances(key, cls, extra, numbered, nouns)
         else:
             if cls in ("table", "counter"):
                 front = _open_side(o3d_scene, p, floor_z)
                 out.fronts[key] = (np.append(front, 0.0), -np.append(front, 0.0))
-            out.affordances += _surface_affordances(key, cls, numbered)
+            out.affordances += _surface_affordances(key, cls, numbered, nouns)
     steps = [k for k, c in out.classes.items() if c == "step"]
     out.affordances += _stair_sitting(steps)
     if len(steps) >= 2:   # a flight faces down its steps: who sits or stands on it looks that way
@@ -248,6 +277,75 @@ def discover(mesh: trimesh.Trimesh, walk_in: bool) -> Discovery:
         out.affordances += _bar_affordances(key, cls)
     out.facing = None if walk_in else seat_facing
     return out
+
+
+# ---------------------------------------------------------------------- the floor
+def _piece_bottoms(mesh) -> dict:
+    """Each connected piece's lowest point and what lies right below it: {'z', 'below' (the face a
+    ray cast down from that point hits first, -1 for none), 'gap' (how far down), 'area' (the
+    piece's xy extent, m^2), 'piece' (per face)}."""
+    import open3d as o3d
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    adj = mesh.face_adjacency
+    n = len(mesh.faces)
+    g = coo_matrix((np.ones(len(adj)), (adj[:, 0], adj[:, 1])), shape=(n, n))
+    count, piece = connected_components(g, directed=False)
+    tri = mesh.triangles
+    low_v = tri[:, :, 2].argmin(1)
+    low = tri[np.arange(n), low_v]                       # each face's lowest corner
+    order = np.lexsort((low[:, 2], piece))
+    first = order[np.searchsorted(piece[order], np.arange(count))]
+    points = low[first]
+    lo_xy = np.full((count, 2), np.inf)
+    hi_xy = np.full((count, 2), -np.inf)
+    np.minimum.at(lo_xy, piece, tri[:, :, :2].min(1))
+    np.maximum.at(hi_xy, piece, tri[:, :, :2].max(1))
+    rays = np.concatenate([points - [0.0, 0.0, 0.002], np.tile([0.0, 0.0, -1.0], (count, 1))], 1)
+    hit = _raycaster(mesh).cast_rays(o3d.core.Tensor(rays.astype(np.float32)))
+    gap = hit["t_hit"].numpy().astype(float)
+    below = np.where(np.isfinite(gap), hit["primitive_ids"].numpy().astype(np.int64), -1)
+    return dict(z=points[:, 2], below=below, gap=gap, lo=lo_xy, hi=hi_xy, piece=piece)
+
+
+def _floor_patch(mesh, patches: list[Patch], bottoms: dict, walk_in: bool) -> Patch | None:
+    """The floor in the mesh, as people mean it: a large low surface with head room above that the
+    other pieces stand on (a room's floor, a slab's top), the one most pieces rest on (the
+    largest if none do; higher than 0.2 m above the bottom only in a room); stray geometry below it (a leftover cube, a ground plane) is not it."""
+    lo, hi = mesh.bounds
+    footprint = float(np.prod(hi[:2] - lo[:2]))
+    rests = bottoms["below"][bottoms["gap"] <= 0.05]
+
+    def standing(p):
+        return int(np.isin(rests, p.faces).sum())
+    # near the bottom, or higher up (a slab's top) when something stands on it (not a table's top)
+    cands = [(standing(p), p.area, p) for p in patches if p.z <= lo[2] + 1.0 and p.clearance >= HEAD_ROOM
+             and p.area >= 0.4 * footprint]
+    cands = [c for c in cands if c[2].z <= lo[2] + 0.2 or (walk_in and c[0] > 0)]
+    return max(cands, key=lambda c: c[:2])[2] if cands else None
+
+
+def _standing_level(mesh, bottoms: dict) -> float:
+    """Where a mesh with no floor of its own stands: the lowest height at which pieces with nothing
+    right below them touch down, passing over a level whose pieces stand apart (in plan) from
+    everything higher, such as a leftover cube beside a table and its chairs (wheels, legs and
+    feet stand under what they carry)."""
+    grounded = np.flatnonzero(bottoms["gap"] > 0.05)
+    if len(grounded) == 0:
+        return float(mesh.bounds[0, 2])
+    z, lo, hi = bottoms["z"], bottoms["lo"] - 0.02, bottoms["hi"] + 0.02
+    order = grounded[np.argsort(z[grounded])]
+    level = np.concatenate([[0], np.cumsum(np.diff(z[order]) > 0.03)])
+    for k in range(level[-1] + 1):
+        here = order[level == k]
+        higher = np.flatnonzero(z > z[here].max() + 0.03)
+        if len(higher) == 0 or level[-1] == k:
+            return float(z[here].min())
+        overlap = ((lo[here, None] <= hi[None, higher]) & (hi[here, None] >= lo[None, higher])).all(-1)
+        if overlap.any():
+            return float(z[here].min())
+    return float(z[order[0]])
 
 
 # ---------------------------------------------------------------------- support surfaces
@@ -311,11 +409,7 @@ def _support_patches(mesh, normals) -> list[Patch]:
             continue
         xy = (cells + 0.5) * CELL + lo[:2]
         centre = xy.mean(0)
-        if len(xy) > 2:
-            _, vecs = np.linalg.eigh(np.cov((xy - centre).T))
-            axes = vecs[:, ::-1].T
-        else:
-            axes = np.eye(2)
+        axes = _rectangle_axes(xy)
         proj = (xy - centre) @ axes.T
         half = (proj.max(0) - proj.min(0)) / 2 + CELL / 2
         centre = centre + axes.T @ ((proj.max(0) + proj.min(0)) / 2)
@@ -325,37 +419,80 @@ def _support_patches(mesh, normals) -> list[Patch]:
     return patches
 
 
+def _rectangle_axes(xy: np.ndarray) -> np.ndarray:
+    """(2,2) unit rows, long side then short side, of the smallest rectangle around points `xy`
+    (principal axes mislead on a square: a king bed's would run corner to corner)."""
+    if len(xy) < 3 or np.ptp(xy, 0).min() < 1e-9:
+        return np.eye(2) if len(xy) < 3 or np.ptp(xy[:, 0]) >= np.ptp(xy[:, 1]) else np.eye(2)[::-1]
+    from scipy.spatial import ConvexHull, QhullError
+
+    try:
+        hull = xy[ConvexHull(xy).vertices]
+    except QhullError:
+        return np.eye(2)
+    edges = np.diff(np.vstack([hull, hull[:1]]), axis=0)
+    angles = np.unique(np.mod(np.arctan2(edges[:, 1], edges[:, 0]), np.pi / 2).round(6))
+    best, best_area = np.eye(2), np.inf
+    for a in angles:
+        R = np.array([[np.cos(a), np.sin(a)], [-np.sin(a), np.cos(a)]])
+        proj = hull @ R.T
+        ext = np.ptp(proj, 0)
+        if ext[0] * ext[1] < best_area - 1e-9:
+            best_area = ext[0] * ext[1]
+            best = R if ext[0] >= ext[1] else R[::-1]
+    return best
+
+
+SIT = (0.25, 0.75)     # metres: seat heights a seated body's feet reach the floor from (a high chair at 0.66)
+SIT_ROOM = 0.7         # metres of room above a seat to sit up
+LIE = (1.7, 0.6)       # metres: length and width a lying body needs
+WORK = (0.6, 1.25)     # metres: heights of a top a standing or seated body's hands rest on
+
+
+def _affords(p: Patch, h: float) -> set[str]:
+    """What a body can do on a surface `h` above the floor, from its size and the room above it."""
+    length, width = 2 * p.half[0], 2 * p.half[1]
+    out = set()
+    if SIT[0] <= h <= SIT[1] and width >= 0.28 and length >= 0.3 and p.clearance >= SIT_ROOM:
+        out.add("sit")
+    if length >= LIE[0] and width >= LIE[1] and p.clearance >= 0.4 and 0.15 <= h <= 1.0:
+        out.add("lie")
+    if WORK[0] <= h <= WORK[1] and width >= 0.25 and p.area >= 0.1:
+        out.add("work")
+    return out
+
+
 def _classify(patches: list[Patch], floor_z: float) -> None:
-    """Set each patch's class from its height above the floor, its size and its neighbours."""
-    steps = [p for p in patches if 0.08 <= p.z - floor_z <= 1.5 and p.clearance >= HEAD_ROOM and p.half[1] >= 0.1]
+    """Set each patch's class (what it is called) and what it affords, from its height above the
+    floor, its size, the room above it and its neighbours; one surface may afford several things
+    (a high chair's seat is also a top for the hands)."""
+    steps = [p for p in patches if 0.08 <= p.z - floor_z <= 1.5 and p.clearance >= HEAD_ROOM
+             and 0.1 <= p.half[1] <= 0.4]   # a tread is 0.2-0.8 m deep
     steps.sort(key=lambda p: p.z)
     flight = set()
-    for a, b in zip(steps, steps[1:]):   # a flight: rises of 10-25 cm between neighbouring treads
-        if 0.08 <= b.z - a.z <= 0.26 and np.linalg.norm(a.centre - b.centre) <= 0.3 + a.half[1] + b.half[1]:
+    for a, b in zip(steps, steps[1:]):   # a flight: rises of 10-25 cm between neighbouring treads, each further on
+        d = np.linalg.norm(a.centre - b.centre)
+        if 0.08 <= b.z - a.z <= 0.26 and 0.15 <= d <= 0.3 + a.half[1] + b.half[1]:
             flight |= {id(a), id(b)}
     for p in patches:
         h, length, width = p.z - floor_z, 2 * p.half[0], 2 * p.half[1]
+        p.affords = _affords(p, h)
         if id(p) in flight:
             p.cls = "step"
         elif h < 0.08 or h > 1.4 or p.clearance < 0.3:
             p.cls = ""
         elif h < 0.25:
-            p.cls = "step" if width >= 0.2 and p.clearance >= HEAD_ROOM else ""
-        elif h <= 0.65 and width >= 0.3:
-            if 1.8 <= length <= 2.5 and width >= 0.85 and p.clearance >= 0.4:
-                p.cls = "bed"
-            elif p.clearance < 0.7:          # no room to sit up: a shelf
-                p.cls = ""
-            elif length >= 1.2 and width >= 0.4:
-                p.cls = "sofa"
-            elif length >= 1.0:
-                p.cls = "bench"
-            else:
-                p.cls = "seat"
+            p.cls = "step" if width >= 0.2 and p.clearance >= HEAD_ROOM else ("bed" if "lie" in p.affords else "")
+        elif "lie" in p.affords and width >= 0.85 and length <= 2.6 and h <= 0.7:
+            p.cls = "bed"
+        elif "sit" in p.affords and h <= 0.65:
+            p.cls = "sofa" if length >= 1.2 and width >= 0.4 else "bench" if length >= 1.0 else "seat"
         elif h <= 1.1 and width < 0.25 and length >= 0.5:
             p.cls = "perch"
-        elif h > 0.65 and width >= 0.25 and p.area >= 0.1:
+        elif "work" in p.affords or (h > 0.65 and width >= 0.25 and p.area >= 0.1):
             p.cls = "counter" if h >= 0.82 and length >= 1.0 else "table"
+        elif "sit" in p.affords:
+            p.cls = "seat"
         else:
             p.cls = ""
 
@@ -513,8 +650,8 @@ def _act(verb: str, key: str, numbered: bool) -> str:
     return f"{verb}_{key}" if numbered else verb
 
 
-def _seat_affordances(key: str, cls: str, extra: dict, numbered: bool) -> list[Affordance]:
-    nouns = _words(cls)
+def _seat_affordances(key: str, cls: str, extra: dict, numbered: bool, nouns=None) -> list[Affordance]:
+    nouns = nouns or _words(cls)
     out = []
     if cls == "bed":
         out.append(_aff(_act("lie", key, numbered), [("back", key, "on")], "lying",
@@ -539,8 +676,20 @@ def _seat_affordances(key: str, cls: str, extra: dict, numbered: bool) -> list[A
     return out
 
 
-def _surface_affordances(key: str, cls: str, numbered: bool) -> list[Affordance]:
-    nouns = _words(cls)
+def _extra_affordances(key: str, cls: str, affords: set, numbered: bool, nouns) -> list[Affordance]:
+    """What a surface affords beyond its class: lying on a long table or counter, hands on a high
+    seat (its class's own affordances come from `_seat_affordances` / `_surface_affordances`)."""
+    out = []
+    if "lie" in affords and cls not in ("bed", "sofa", "bench"):
+        out.append(_aff(_act("lie", key, numbered), [("back", key, "on")], "lying",
+                        ["lying on the {n}", "lie on the {n}", "stretched out on the {n}"], nouns))
+    if "work" in affords and cls in ("seat", "armchair", "bench", "sofa", "bed"):
+        out += [a for a in _surface_affordances(key, "table", numbered, nouns) if a.posture == "standing"]
+    return out
+
+
+def _surface_affordances(key: str, cls: str, numbered: bool, nouns=None) -> list[Affordance]:
+    nouns = nouns or _words(cls)
     if cls == "step":
         return [_aff(_act("stand", key, numbered), [("left_sole", key, "on"), ("right_sole", key, "on")], "standing",
                      ["standing on the {n}", "stand on the {n}"], nouns)]

@@ -17,7 +17,7 @@ from interact.scene.spec import LDict, read_yaml, where
 
 from interact import SCENES_DIR  # noqa: E402  (scenes/ at the repository top, shipped in the wheel)
 SCENE_KEYS = {"name", "floor", "objects", "sdf", "description"}
-PLACEMENT_KEYS = ("up", "scale", "on_floor")   # mesh-file options (`--up`, `--scale`, `--on-floor`)
+PLACEMENT_KEYS = ("up", "scale", "on_floor", "floor")   # mesh-file options (`--up`, `--scale`, `--on-floor`, `--floor`)
 
 
 @dataclass
@@ -37,10 +37,11 @@ def builtin_names() -> list[str]:
     return sorted(p.stem for p in SCENES_DIR.glob("*.yaml"))
 
 
-def load_parts(name_or_path, up=None, scale=None, on_floor=None) -> SceneParts:
-    """A built-in scene name, a YAML spec, a mesh file or a PROX SDF file. `up`, `scale` and
-    `on_floor` place a mesh file (a YAML spec sets them per object instead)."""
-    options = {k: v for k, v in zip(PLACEMENT_KEYS, (up, scale, on_floor)) if v is not None}
+def load_parts(name_or_path, up=None, scale=None, on_floor=None, floor=None) -> SceneParts:
+    """A built-in scene name, a YAML spec, a mesh file or a PROX SDF file. `up`, `scale`,
+    `on_floor` and `floor` (the z of its floor, as placed) place a mesh file (a YAML spec sets them
+    per object instead)."""
+    options = {k: v for k, v in zip(PLACEMENT_KEYS, (up, scale, on_floor, floor)) if v is not None}
     text = str(name_or_path)
     path = Path(text).expanduser()
     if path.is_file():
@@ -48,8 +49,8 @@ def load_parts(name_or_path, up=None, scale=None, on_floor=None) -> SceneParts:
         if suffix in MESH_SUFFIXES:
             return mesh_parts(path, **options)
         if options:
-            raise InteractError(f"scene {path}: --up/--scale/--on-floor place a mesh file; in a YAML spec set "
-                                "`up:`, `scale:`, `on_floor:` on the mesh object (see scenes/FORMAT.md)")
+            raise InteractError(f"scene {path}: --up/--scale/--on-floor/--floor place a mesh file; in a YAML spec "
+                                "set `up:`, `scale:`, `on_floor:`, `floor:` on the mesh object (see scenes/FORMAT.md)")
         if suffix in (".yaml", ".yml"):
             return spec_parts(read_yaml(path), path)
         if suffix == ".json" or path.name.endswith("_sdf.npy"):
@@ -61,13 +62,13 @@ def load_parts(name_or_path, up=None, scale=None, on_floor=None) -> SceneParts:
                             f"({', '.join(MESH_SUFFIXES)}) or a PROX NAME.json / NAME_sdf.npy")
     if text in builtin_names():
         if options:
-            raise InteractError(f"scene {text}: --up/--scale/--on-floor place a mesh file, not a built-in scene")
+            raise InteractError(f"scene {text}: --up/--scale/--on-floor/--floor place a mesh file, not a built-in scene")
         return spec_parts(read_yaml(SCENES_DIR / f"{text}.yaml"), SCENES_DIR / f"{text}.yaml")
     raise InteractError(f"unknown scene {text!r}: no such file and not a built-in scene "
                         f"(built-ins: {', '.join(builtin_names())})")
 
 
-def mesh_parts(path, up=None, scale=None, on_floor=None) -> SceneParts:
+def mesh_parts(path, up=None, scale=None, on_floor=None, floor=None) -> SceneParts:
     """A single mesh file as a scene: one object (named for the file) and a floor at the surface people
     stand on (a room's floor), else at the mesh's lowest point."""
     path = Path(path)
@@ -75,12 +76,12 @@ def mesh_parts(path, up=None, scale=None, on_floor=None) -> SceneParts:
     if stem[0].isdigit():
         stem = f"mesh_{stem}"
     obj = LDict(name=stem, mesh=str(path.resolve()))
-    for k, v in zip(PLACEMENT_KEYS, (up, scale, on_floor)):
+    for k, v in zip(PLACEMENT_KEYS, (up, scale, on_floor, floor)):
         if v is not None:
             obj[k] = v
     spec = LDict(objects=[obj])
     parts = spec_parts(spec, path, name=stem, floor_at_mesh_bottom=True)
-    parts.options = {k: v for k, v in zip(PLACEMENT_KEYS, (up, scale, on_floor)) if v is not None}
+    parts.options = {k: v for k, v in zip(PLACEMENT_KEYS, (up, scale, on_floor, floor)) if v is not None}
     return parts
 
 

@@ -20,7 +20,6 @@ _MAX_PIECES = 256
 
 
 UP_AXES = ("z", "-z", "y", "-y", "x", "-x")
-Y_UP_SUFFIXES = (".glb", ".gltf", ".obj")   # glTF says so; most .obj downloads (and Blender's export) are Y-up
 
 
 def up_rotation(up: str) -> np.ndarray:
@@ -38,28 +37,6 @@ def up_rotation(up: str) -> np.ndarray:
     if up in ("x", "-x"):
         return trimesh.transformations.rotation_matrix(-np.sign(axis[up][0]) * np.pi / 2, [0, 1, 0])
     return np.eye(4)
-
-
-def guess_up(path: Path | None) -> tuple[str, str]:
-    """(up axis, why) for a file that does not say: Y for glTF (the format's rule) and .obj (the
-    usual export), Z for the rest (.ply, .stl, .off: scans and CAD)."""
-    if path is not None and path.suffix.lower() in Y_UP_SUFFIXES:
-        return "y", f"{path.suffix.lower()} files usually are"
-    return "z", "the usual for this file kind"
-
-
-def guess_scale(mesh: trimesh.Trimesh) -> tuple[float, str]:
-    """(factor to metres, unit) from the size: things people use stand 0.3-3 m tall and rooms or
-    grounds up to 50 m, so a mesh 300 or more units tall is in millimetres, 50 or more in
-    centimetres, and 30-50 in centimetres only when it is not much wider than tall (a 40 cm
-    stool, not a 40 m temple ground)."""
-    ext = np.asarray(mesh.extents, float) if len(mesh.vertices) else np.zeros(3)
-    h = float(ext[2])
-    if h >= 300:
-        return 0.001, "millimetres"
-    if h >= 50 or (h >= 30 and max(ext[0], ext[1]) < 3 * h):
-        return 0.01, "centimetres"
-    return 1.0, "m"
 
 
 def check_mesh_path(path: Path, context: str) -> Path:

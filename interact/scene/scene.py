@@ -44,17 +44,18 @@ class Scene:
 
     # ------------------------------------------------------------------ loading
     @classmethod
-    def load(cls, name_or_path, up=None, scale=None, on_floor=None) -> "Scene":
+    def load(cls, name_or_path, up=None, scale=None, on_floor=None, floor=None) -> "Scene":
         """A built-in scene name, a YAML spec, a mesh file or a PROX SDF file (see `interact.scene.load`).
-        `up` ('z', 'y', '-y', 'x', 'auto'), `scale` (a number or 'auto') and `on_floor` place a mesh file."""
+        `up` ('z', 'y', '-y', 'x', 'auto'), `scale` (a number or 'auto'), `on_floor` and `floor` (the z
+        of its floor in metres, as placed, instead of the one found) place a mesh file."""
         if isinstance(name_or_path, Scene):
             return name_or_path
-        return cls._of(load_parts(name_or_path, up=up, scale=scale, on_floor=on_floor))
+        return cls._of(load_parts(name_or_path, up=up, scale=scale, on_floor=on_floor, floor=floor))
 
     @classmethod
-    def from_mesh(cls, path, up=None, scale=None, on_floor=None) -> "Scene":
+    def from_mesh(cls, path, up=None, scale=None, on_floor=None, floor=None) -> "Scene":
         """A single mesh file as a scene (see `interact.scene.load.mesh_parts`)."""
-        return cls._of(mesh_parts(path, up=up, scale=scale, on_floor=on_floor))
+        return cls._of(mesh_parts(path, up=up, scale=scale, on_floor=on_floor, floor=floor))
 
     @classmethod
     def from_spec(cls, spec, path=None, name: str | None = None, floor_at_mesh_bottom: bool = False) -> "Scene":
