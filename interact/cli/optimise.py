@@ -6,6 +6,8 @@ import argparse
 
 from interact.cli.scene import add_placement, load_scene
 
+UNMET_STATUS = 3   # a result was written, but something the prompt names is not in the scene (2: bad input)
+
 
 def register(sub) -> None:
     p = sub.add_parser("optimise", aliases=["optimize"], help="place a body in a scene from a sentence",
@@ -56,4 +58,8 @@ def run(args: argparse.Namespace) -> int:
     result.save(out, overwrite=args.overwrite, draw=draw)
     print(result.summary())
     print(f"wrote      {out}/ ({', '.join(f for f in RESULT_FILES if (out / f).exists())})")
+    if result.unmet:
+        print(f"interact: the result does not do what was asked: {result.unmet[0]['reason']} "
+              f"('{result.unmet[0]['clause']}'); exit status {UNMET_STATUS}", file=sys.stderr)
+        return UNMET_STATUS
     return 0

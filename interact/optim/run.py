@@ -36,6 +36,12 @@ class Result:
     def best(self) -> dict:
         return self.rows[0]
 
+    @property
+    def unmet(self) -> list:
+        """What the prompt names that the scene lacks (each a failed check): the result does not do
+        what was asked."""
+        return list(self.best.get("unmet", []))
+
     def report(self) -> dict:
         best = self.best
         return {
@@ -52,7 +58,7 @@ class Result:
             | {"text_score": best.get("text_score")},
             "checks": {"passed": best["checks_passed"], "total": best["checks_total"],
                        "relations": best["relations"], "posecodes": best["posecodes"],
-                       "self_contacts": best.get("self_contacts", [])},
+                       "self_contacts": best.get("self_contacts", []), "unmet": best.get("unmet", [])},
             "terms": best["terms"],
             "stages": self.stages,
             "top_k": [{"candidate": r["candidate"], "checks_passed": r["checks_passed"], "total": r["total"]}
@@ -78,6 +84,8 @@ class Result:
         for p in b["posecodes"]:
             mark = "ok " if p["holds"] else "MISS"
             lines.append(f"  [{mark}] {p['text']}  (from '{p['phrase']}')")
+        for u in b.get("unmet", []):
+            lines.append(f"  [MISS] {u['named']} ('{u['clause']}'): {u['reason']}")
         lines.append(f"checks     {b['checks_passed']}/{b['checks_total']}   non-collision {b['non_collision']:.3f}   "
                      f"max penetration {100 * b['penetration_max']:.1f} cm   self {100 * b['self_penetration']:.1f} cm   "
                      f"contact acc "
@@ -143,7 +151,7 @@ def optimise(text: str, scene, body=None, config: OptimConfig | str | None = Non
     intent = parse(text, scene)
     timings["parse"] = time.perf_counter() - t0
     missing = [w for w in intent.warnings if "has no such object" in w]
-    if not intent.relations and missing:
+    if not intent.relations and not intent.pose_phrases and intent.posture is None and missing:
         raise InteractError(f"nothing in scene {scene.name} can satisfy {text!r}: {missing[0]}")
     if not intent.relations and not intent.pose_phrases and intent.posture is None:
         raise InteractError(f"nothing in {text!r} could be turned into a pose or a contact in scene "
@@ -156,6 +164,11 @@ def optimise(text: str, scene, body=None, config: OptimConfig | str | None = Non
             scores = problem.text.score(out.joints)
         for r in rows:
             r["text_score"] = float(scores[r["candidate"]])
+    unmet = [{"named": m["named"], "clause": m["clause"], "holds": False,
+              "reason": f"scene {scene.name} has no {m['named']}"} for m in intent.missing]
+    for r in rows:   # what the prompt names and the scene lacks stays a failed check
+        r["unmet"] = unmet
+        r["checks_total"] += len(unmet)
     from interact.text.pose.captioner import caption_body
 
     cap = caption_body(body, out.joints[best], out.vertices[best])

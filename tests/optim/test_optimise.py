@@ -77,7 +77,7 @@ def test_deterministic_for_a_seed():
     (["--text", "", "--scene", "bench"], "prompt is empty"),
     (["--text", "sitting", "--scene", "no_such_scene"], "no_such_scene"),
     (["--text", "sitting", "--scene", "bench", "--body", "/nonexistent/model.npz"], "not found"),
-    (["--text", "riding a horse", "--scene", "bench"], "can satisfy"),
+    (["--text", "qwerty zxcvb on the horse", "--scene", "bench"], "can satisfy"),
     (["--text", "sitting", "--scene", "bench", "--iters", "-5"], "--iters must be at least 1"),
     (["--text", "sitting", "--scene", "bench", "--candidates", "0"], "--candidates must be at least 1"),
     (["--text", "sitting", "--scene", "bench", "--top-k", "0"], "--top-k must be at least 1"),
@@ -92,6 +92,25 @@ def test_cli_bad_input(tmp_path, args, pattern, capsys):
     lines = capsys.readouterr().err.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("interact: error") and pattern in lines[0], lines
     assert not out.exists()
+
+
+def test_a_named_object_the_scene_lacks_stays_a_failed_check(tmp_path, capsys):
+    """ "riding a horse" on a bench: a result is written, the horse is a failed check in the report,
+    and the exit status (3, not 2 for bad input) says the result does not do what was asked."""
+    import json
+
+    from interact.cli import main
+    from interact.cli.optimise import UNMET_STATUS
+
+    out = tmp_path / "horse"
+    rc = main(["optimise", "--text", "riding a horse", "--scene", "bench", "--out", str(out), "--config", "fast",
+               "--iters", "10", "--candidates", "2", "--no-picture", "--quiet"])
+    assert rc == UNMET_STATUS == 3
+    report = json.loads((out / "report.json").read_text())
+    unmet = report["checks"]["unmet"]
+    assert [u["named"] for u in unmet] == ["horse"] and not unmet[0]["holds"]
+    assert report["checks"]["passed"] < report["checks"]["total"]
+    assert "[MISS] horse" in capsys.readouterr().out
 
 
 def test_cli_refuses_existing_output(tmp_path):

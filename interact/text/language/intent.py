@@ -46,6 +46,7 @@ class Intent:
     props: list[str] = field(default_factory=list)          # hand-held objects the scene does not have
     suggestions: dict[str, list[str]] = field(default_factory=dict)   # not understood -> nearest actions
     posecodes: list[dict] = field(default_factory=list)     # {id, clause}: asked by a rule ("held wide")
+    missing: list[dict] = field(default_factory=list)       # {named, clause}: an object the scene lacks
 
     def to_dict(self) -> dict:
         d = asdict(self)

@@ -178,6 +178,7 @@ def _warn_missing(p: Matcher, st: _State, c: _Clause) -> bool:
         have = ", ".join(sorted(p.s.objects)) or "nothing"
         st.intent.warnings.append(f"the prompt names '{m.target}' ('{c.text}') but {p.scene_name} has no "
                                   f"such object (it has: {have}); that clause makes no contact")
+        st.intent.missing.append({"named": m.target, "clause": c.text})
     return False
 
 
