@@ -172,9 +172,10 @@ def discover(mesh: trimesh.Trimesh, walk_in: bool, floor: float | None = None) -
     for p in sorted((p for p in patches if p.cls), key=lambda p: -p.area):
         around = None
         high_seat = p.cls == "table" and "sit" in p.affords
-        if p.cls in ("seat", "bench", "sofa", "bed", "perch") or (p.cls == "table" and p.half[1] < 0.225) or high_seat:
+        plank = p.half[1] < 0.225 and p.half[0] >= 2 * p.half[1]
+        if p.cls in ("seat", "bench", "sofa", "bed", "perch") or (p.cls == "table" and plank) or high_seat:
             back, arms, facing = _backrest(mesh, normals, p, taken)
-            if back is not None and high_seat and p.half[1] >= 0.225:
+            if back is not None and high_seat and not plank:
                 # a high seat with a back of its own (not a wall behind a desk): a chair
                 if mesh.triangles[back][:, :, 2].max() - p.z <= 1.0:
                     p.cls = "seat"
@@ -196,6 +197,7 @@ def discover(mesh: trimesh.Trimesh, walk_in: bool, floor: float | None = None) -
         counts[NOUNS[cls][0]] = counts.get(NOUNS[cls][0], 0) + 1
     index: dict[str, int] = {}
     seat_facing = None
+    placed: dict[str, Patch] = {}
     # a mesh that is one thing answers for any name of its kind ("the round armchair" on an egg chair)
     family = {c: f for f, cs in FAMILIES.items() for c in cs}
     per_family: dict[str, int] = {}
@@ -216,6 +218,7 @@ def discover(mesh: trimesh.Trimesh, walk_in: bool, floor: float | None = None) -
             continue
         taken[faces] = True
         out.parts[key], out.classes[key], out.normals[key] = faces, cls, np.array([0.0, 0.0, 1.0])
+        placed[key] = p
         fam = family.get(cls)
         nouns = _words(cls)
         if not walk_in and fam and per_family[fam] == 1:
@@ -255,6 +258,7 @@ def discover(mesh: trimesh.Trimesh, walk_in: bool, floor: float | None = None) -
                 front = _open_side(o3d_scene, p, floor_z)
                 out.fronts[key] = (np.append(front, 0.0), -np.append(front, 0.0))
             out.affordances += _surface_affordances(key, cls, numbered, nouns)
+    out.affordances += _sitting_at(placed, out.classes, walk_in)
     steps = [k for k, c in out.classes.items() if c == "step"]
     out.affordances += _stair_sitting(steps)
     if len(steps) >= 2:   # a flight faces down its steps: who sits or stands on it looks that way
@@ -302,10 +306,20 @@ def _piece_bottoms(mesh) -> dict:
     hi_xy = np.full((count, 2), -np.inf)
     np.minimum.at(lo_xy, piece, tri[:, :, :2].min(1))
     np.maximum.at(hi_xy, piece, tri[:, :, :2].max(1))
-    rays = np.concatenate([points - [0.0, 0.0, 0.002], np.tile([0.0, 0.0, -1.0], (count, 1))], 1)
-    hit = _raycaster(mesh).cast_rays(o3d.core.Tensor(rays.astype(np.float32)))
-    gap = hit["t_hit"].numpy().astype(float)
-    below = np.where(np.isfinite(gap), hit["primitive_ids"].numpy().astype(np.int64), -1)
+    # down from just above each lowest point: the first face of another piece met (a floor the
+    # piece's bottom lies on is met where its own bottom is)
+    rays = np.concatenate([points + [0.0, 0.0, 0.01], np.tile([0.0, 0.0, -1.0], (count, 1))], 1)
+    hits = _raycaster(mesh).list_intersections(o3d.core.Tensor(rays.astype(np.float32)))
+    ray = hits["ray_ids"].numpy().astype(np.int64)
+    t = hits["t_hit"].numpy().astype(float) - 0.01
+    prim = hits["primitive_ids"].numpy().astype(np.int64)
+    other = piece[prim] != ray
+    gap, below = np.full(count, np.inf), np.full(count, -1, np.int64)
+    order = np.lexsort((t, ray))
+    ray, t, prim, other = ray[order], t[order], prim[order], other[order]
+    ray, t, prim = ray[other], t[other], prim[other]
+    first = np.unique(ray, return_index=True)[1]
+    gap[ray[first]], below[ray[first]] = np.maximum(t[first], 0.0), prim[first]
     return dict(z=points[:, 2], below=below, gap=gap, lo=lo_xy, hi=hi_xy, piece=piece)
 
 
@@ -363,7 +377,8 @@ def _support_patches(mesh, normals) -> list[Patch]:
     import open3d as o3d
     from scipy import ndimage
 
-    low = mesh.triangles[:, :, 2].min(1) <= mesh.bounds[0, 2] + 1.6   # nobody uses a surface higher up
+    # nobody uses a surface higher up (allowing for a stray piece below the floor)
+    low = mesh.triangles[:, :, 2].min(1) <= mesh.bounds[0, 2] + 2.2
     hz = np.flatnonzero((np.abs(normals[:, 2]) >= HORIZONTAL) & low)
     if len(hz) == 0:
         return []
@@ -703,6 +718,33 @@ def _surface_affordances(key: str, cls: str, numbered: bool, nouns=None) -> list
                  ["hand on the {n}", "touching the {n}"], nouns),
             _aff(_act("sit_on", key, numbered), [("buttocks", key, "on")], "sitting",
                  ["sitting on the {n}", "sitting up on the {n}", "perched on the {n}"], nouns)]
+
+
+def _sitting_at(placed: dict, classes: dict, walk_in: bool) -> list[Affordance]:
+    """Sitting at a table, desk or counter: on the nearest seat in front of it (its top 0.15-0.5 m
+    above the seat, the seat's centre within 0.6 m of the top's edge in plan)."""
+    out = []
+    seats = [k for k in placed if classes[k] in FAMILIES["seating"] or classes[k] == "perch"]
+    for key, top in placed.items():
+        if classes[key] not in FAMILIES["top"]:
+            continue
+        best, best_d = None, 0.6
+        for k in seats:
+            s = placed[k]
+            if not 0.15 <= top.z - s.z <= 0.5:
+                continue
+            local = np.abs(top.axes @ (s.centre - top.centre)) - top.half
+            d = float(np.linalg.norm(np.maximum(local, 0.0)))
+            if d <= best_d:
+                best, best_d = k, d
+        if best is not None:
+            numbered = sum(classes[k] == classes[key] for k in placed) > 1
+            nouns = _words(classes[key]) if walk_in else tuple(dict.fromkeys(
+                w for c in FAMILIES["top"] for w in _words(c)))
+            out.append(_aff(_act("sit_at", key, numbered), [("buttocks", best, "on")], "sitting",
+                            ["sitting at the {n}", "seated at the {n}", "sit at the {n}", "working at the {n}"],
+                            nouns))
+    return out
 
 
 def _stair_sitting(steps: list[str]) -> list[Affordance]:
