@@ -313,7 +313,8 @@ def _piece_bottoms(mesh) -> dict:
     ray = hits["ray_ids"].numpy().astype(np.int64)
     t = hits["t_hit"].numpy().astype(float) - 0.01
     prim = hits["primitive_ids"].numpy().astype(np.int64)
-    other = piece[prim] != ray
+    # another piece that reaches further down (not a neighbour with its bottom at the same height)
+    other = (piece[prim] != ray) & (points[piece[prim], 2] < points[ray, 2] - np.maximum(t, 0.0) - 0.01)
     gap, below = np.full(count, np.inf), np.full(count, -1, np.int64)
     order = np.lexsort((t, ray))
     ray, t, prim, other = ray[order], t[order], prim[order], other[order]
@@ -467,12 +468,13 @@ WORK = (0.6, 1.25)     # metres: heights of a top a standing or seated body's ha
 def _affords(p: Patch, h: float) -> set[str]:
     """What a body can do on a surface `h` above the floor, from its size and the room above it."""
     length, width = 2 * p.half[0], 2 * p.half[1]
+    fill = p.area / max(length * width, 1e-9)     # a ring (a baseboard's top round a room) is not a seat
     out = set()
-    if SIT[0] <= h <= SIT[1] and width >= 0.28 and length >= 0.3 and p.clearance >= SIT_ROOM:
+    if SIT[0] <= h <= SIT[1] and width >= 0.28 and length >= 0.3 and p.clearance >= SIT_ROOM and fill >= 0.4:
         out.add("sit")
-    if length >= LIE[0] and width >= LIE[1] and p.clearance >= 0.4 and 0.15 <= h <= 1.0:
+    if length >= LIE[0] and width >= LIE[1] and p.clearance >= 0.4 and 0.15 <= h <= 1.0 and fill >= 0.4:
         out.add("lie")
-    if WORK[0] <= h <= WORK[1] and width >= 0.25 and p.area >= 0.1:
+    if WORK[0] <= h <= WORK[1] and width >= 0.25 and p.area >= 0.1 and fill >= 0.25:
         out.add("work")
     return out
 
@@ -494,7 +496,7 @@ def _classify(patches: list[Patch], floor_z: float) -> None:
         p.affords = _affords(p, h)
         if id(p) in flight:
             p.cls = "step"
-        elif h < 0.08 or h > 1.4 or p.clearance < 0.3:
+        elif h < 0.08 or h > 1.4 or p.clearance < 0.3 or p.area < 0.25 * length * width:
             p.cls = ""
         elif h < 0.25:
             p.cls = "step" if width >= 0.2 and p.clearance >= HEAD_ROOM else ("bed" if "lie" in p.affords else "")
