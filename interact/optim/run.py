@@ -165,7 +165,7 @@ def optimise(text: str, scene, body=None, config: OptimConfig | str | None = Non
         for r in rows:
             r["text_score"] = float(scores[r["candidate"]])
     unmet = [{"named": m["named"], "clause": m["clause"], "holds": False,
-              "reason": f"scene {scene.name} has no {m['named']}"} for m in intent.missing]
+              "reason": m.get("reason") or f"scene {scene.name} has no {m['named']}"} for m in intent.missing]
     for r in rows:   # what the prompt names and the scene lacks stays a failed check
         r["unmet"] = unmet
         r["checks_total"] += len(unmet)

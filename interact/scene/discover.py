@@ -52,6 +52,10 @@ NOUNS = {
 }
 
 
+# the words for supports, as token tuples, longest first ("kitchen counter" before "counter")
+SUPPORT_WORDS = tuple(sorted({tuple(w.split()) for c in ("seat", "armchair", "bench", "sofa", "bed", "table",
+                                                          "counter", "step") for w in NOUNS[c] if w != "bar"},
+                             key=lambda w: (-len(w), w)))
 # kinds of support a prompt may name by any of their words when a mesh has only one of them
 FAMILIES = {"seating": ("seat", "armchair", "bench", "sofa"), "top": ("table", "counter"), "bed": ("bed",)}
 
@@ -69,6 +73,7 @@ class Patch:
     clearance: float
     cls: str = ""
     affords: set = field(default_factory=set)    # "sit", "lie", "work": what a body can do on it
+    cells: np.ndarray | None = None              # (K,2) xy centres of its map cells
 
 
 @dataclass
@@ -95,7 +100,7 @@ class Discovery:
         return found + f"; stands at z = {self.ground:.3f}"
 
 
-DISCOVERY_VERSION = 2
+DISCOVERY_VERSION = 3
 
 
 def cached_discover(mesh: trimesh.Trimesh, walk_in: bool, floor: float | None = None) -> Discovery:
@@ -165,6 +170,7 @@ def discover(mesh: trimesh.Trimesh, walk_in: bool, floor: float | None = None) -
     else:
         out.ground = _standing_level(mesh, bottoms)
     floor_z = out.ground
+    patches = _join_cushions(patches, floor_z, bottoms)
     taken = np.zeros(len(mesh.faces), bool)
     _classify(patches, floor_z)
     o3d_scene = _raycaster(mesh)
@@ -431,8 +437,55 @@ def _support_patches(mesh, normals) -> list[Patch]:
         centre = centre + axes.T @ ((proj.max(0) + proj.min(0)) / 2)
         faces, n = np.unique(fidx[idx], return_counts=True)
         faces = faces[n * 2 >= total[faces]]   # a face most of whose samples lie elsewhere is another patch's
-        patches.append(Patch(faces, float(np.median(height)), area, centre, axes, half, float(np.median(room))))
+        patches.append(Patch(faces, float(np.median(height)), area, centre, axes, half, float(np.median(room)),
+                             cells=xy))
     return patches
+
+
+def _join_cushions(patches: list[Patch], floor_z: float, bottoms: dict) -> list[Patch]:
+    """Seat-high surfaces side by side at one height on one piece of furniture (a sofa's cushions:
+    the same piece, or resting on the same frame) become one seat."""
+    piece = bottoms["piece"]
+
+    def owner(p):
+        own = np.bincount(piece[p.faces]).argmax()
+        below = bottoms["below"][own]
+        return {own} | ({piece[below]} if below >= 0 and bottoms["gap"][own] <= 0.05 else set())
+
+    def seatlike(p):
+        return (SIT[0] <= p.z - floor_z <= SIT[1] and p.clearance >= SIT_ROOM and 2 * p.half[1] >= 0.28
+                and p.cells is not None)
+    out = list(patches)
+    joined = True
+    while joined:
+        joined = False
+        seats = [p for p in out if seatlike(p)]
+        for i, a in enumerate(seats):
+            for b in seats[i + 1:]:
+                if abs(a.z - b.z) > 0.03 or not owner(a) & owner(b):
+                    continue
+                gap = np.min(np.linalg.norm(a.cells[:, None] - b.cells[None], axis=-1))
+                if gap > 0.25:
+                    continue
+                out = [p for p in out if p is not a and p is not b] + [_joined(a, b)]
+                joined = True
+                break
+            if joined:
+                break
+    return out
+
+
+def _joined(a: Patch, b: Patch) -> Patch:
+    xy = np.concatenate([a.cells, b.cells])
+    axes = _rectangle_axes(xy)
+    centre = xy.mean(0)
+    proj = (xy - centre) @ axes.T
+    half = (proj.max(0) - proj.min(0)) / 2 + CELL / 2
+    centre = centre + axes.T @ ((proj.max(0) + proj.min(0)) / 2)
+    # the gaps between cushions count as seat: the area is the rectangle's, less what is not near a cell
+    return Patch(np.concatenate([a.faces, b.faces]), (a.z * a.area + b.z * b.area) / (a.area + b.area),
+                 max(a.area + b.area, 0.4 * 4 * half[0] * half[1]), centre, axes, half,
+                 min(a.clearance, b.clearance), cells=xy)
 
 
 def _rectangle_axes(xy: np.ndarray) -> np.ndarray:

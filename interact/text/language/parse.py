@@ -178,7 +178,8 @@ def _warn_missing(p: Matcher, st: _State, c: _Clause) -> bool:
         have = ", ".join(sorted(p.s.objects)) or "nothing"
         st.intent.warnings.append(f"the prompt names '{m.target}' ('{c.text}') but {p.scene_name} has no "
                                   f"such object (it has: {have}); that clause makes no contact")
-        st.intent.missing.append({"named": m.target, "clause": c.text})
+        if all(x["named"] != m.target for x in st.intent.missing):
+            st.intent.missing.append({"named": m.target, "clause": c.text})
     return False
 
 
@@ -489,8 +490,13 @@ def _parse(p: Matcher, prompt: str) -> Intent:
     if not clauses:
         raise InteractError(f"the prompt {prompt!r} has no words: pass a sentence such as 'sitting on the bench'")
     embs = p.encode([c for c, _, _ in clauses])
+    named = []   # clauses that name a scene object, with the objects they name
     for (text, tokens, mentions), emb in zip(clauses, embs):
         c = _read_clause(p, text, tokens, mentions, emb)
+        _note_unfound_support(p, st, c)
+        on = {p.s.object_of(m.target) for m in c.objs if preposition(c.tokens, m.start) == "contact"}
+        if on and "floor" not in on:   # "sitting on the counter", not "sitting next to the sofa"
+            named.append((c, on))
         if set(tokens) & WIDE:
             st.wide.append(text)
         for step in _CLAUSE_STEPS:
@@ -511,7 +517,43 @@ def _parse(p: Matcher, prompt: str) -> Intent:
             seen.add(key)
             st.intent.relations.append(r)
     _note_ambiguous(p, st.intent, prompt)
+    _note_dropped(st.intent, named)
     return st.intent
+
+
+def _note_unfound_support(p: Matcher, st: _State, c: _Clause) -> None:
+    """ "on the kitchen counter" where nothing in the scene is called a counter (a mesh whose top
+    was not found): the named support is missing, whatever else the clause matched."""
+    from interact.scene.discover import SUPPORT_WORDS
+
+    for word in SUPPORT_WORDS:
+        n = len(word)
+        at = [i for i in range(len(c.tokens) - n + 1) if tuple(c.tokens[i:i + n]) == word]
+        if at and preposition(c.tokens, at[0]) == "contact" and not set(word) & p.s.scene_words:
+            named = " ".join(word)
+            if all(m["named"] != named for m in st.intent.missing):
+                have = ", ".join(sorted(p.s.objects)) or "nothing"
+                st.intent.missing.append({"named": named, "clause": c.text,
+                                          "reason": f"no {named} found in {p.scene_name} (it has: {have})"})
+                st.intent.warnings.append(f"'{c.text}': no {named} found in {p.scene_name}")
+            return
+
+
+def _note_dropped(intent: Intent, named: list) -> None:
+    """A clause that names an object the body ends up supported by the floor instead of
+    ("sitting on the kitchen counter" on a cabinet with no top to sit on) did not get what it
+    asked: the object is missing from the result."""
+    on_floor = [r for r in intent.relations if r.source == "posture" and r.object_part == "floor.surface"]
+    used = {r.object_part.partition(".")[0] for r in intent.relations if r.source != "posture"}
+    if not on_floor:
+        return
+    for c, objects in named:
+        if c.posture in ("sitting", "lying") and c.p_score >= T.T_POSTURE and not objects & used:
+            what = c.objs[0].text
+            intent.missing.append({"named": what, "clause": c.text,
+                                   "reason": f"{', '.join(sorted(objects))} has no surface found to be {c.posture} "
+                                             f"on; the body is {c.posture} on the floor"})
+            intent.warnings.append(f"'{c.text}': {intent.missing[-1]['reason']}")
 
 
 def parse(prompt: str, scene=None, encoder=None) -> Intent:
