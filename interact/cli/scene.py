@@ -129,7 +129,7 @@ def _cmd_show(args) -> int:
     except ValueError:
         raise InteractError(f"--size {args.size!r} is not WxH (e.g. 640x480)") from None
     views = tuple(v.strip() for v in args.views.split(",") if v.strip())
-    items, i = [], 0
+    items, i, colours = [], 0, {}
     for o in scene.objects:
         for part, mesh in o.parts.items():
             if o.type == "floor":
@@ -137,12 +137,19 @@ def _cmd_show(args) -> int:
             elif o.classes and part not in o.classes:      # the undiscovered rest of a mesh
                 items.append((mesh, REST_COLOUR))
             else:
-                items.append((mesh, PART_COLOURS[i % len(PART_COLOURS)]))
+                colours[part] = PART_COLOURS[i % len(PART_COLOURS)]
+                items.append((mesh, colours[part]))
                 i += 1
     rooms = [o for o in scene.objects if o.walk_in]
     room = None if not rooms else np.array([rooms[0].mesh().bounds[0], rooms[0].mesh().bounds[1]])
     out = render_views(items, args.out, views=views, size=(w, h), target=scene.bounds,
                        cut=None if room is None else dict(room=room, floor=scene.floor_height))
+    from interact.viz.legend import add_legend, part_rows
+
+    rows = part_rows(scene, colours)      # every found part with what it affords, beside the views
+    add_legend(out, rows)
     print(f"wrote {out} ({len(items)} parts, views {', '.join(views)}"
           + (", cut away: ceiling and the walls nearest each camera)" if room is not None else ")"))
+    for _, text in rows:
+        print(f"  {text}")
     return 0

@@ -464,8 +464,7 @@ def _join_cushions(patches: list[Patch], floor_z: float, bottoms: dict) -> list[
             for b in seats[i + 1:]:
                 if abs(a.z - b.z) > 0.03 or not owner(a) & owner(b):
                     continue
-                gap = np.min(np.linalg.norm(a.cells[:, None] - b.cells[None], axis=-1))
-                if gap > 0.25:
+                if _gap(a, b) > 0.25:
                     continue
                 out = [p for p in out if p is not a and p is not b] + [_joined(a, b)]
                 joined = True
@@ -473,6 +472,13 @@ def _join_cushions(patches: list[Patch], floor_z: float, bottoms: dict) -> list[
             if joined:
                 break
     return out
+
+
+def _gap(a: Patch, b: Patch) -> float:
+    """Distance in plan between the nearest cells of two patches."""
+    from scipy.spatial import cKDTree
+
+    return float(cKDTree(b.cells).query(a.cells, k=1)[0].min())
 
 
 def _joined(a: Patch, b: Patch) -> Patch:

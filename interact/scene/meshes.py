@@ -128,6 +128,27 @@ def walk_in(mesh: trimesh.Trimesh) -> bool:
     return bool(min(ext[0], ext[1]) >= WALK_IN[0] and ext[2] >= WALK_IN[1])
 
 
+def _pieces(mesh: trimesh.Trimesh) -> list[trimesh.Trimesh]:
+    """The connected pieces of `mesh` (faces joined by shared edges); trimesh's own split can take
+    gigabytes on a mesh of many open pieces."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    adj = mesh.face_adjacency
+    n = len(mesh.faces)
+    count, label = connected_components(coo_matrix((np.ones(len(adj)), (adj[:, 0], adj[:, 1])), shape=(n, n)),
+                                        directed=False)
+    if count == 1:
+        return [mesh]
+    order = np.argsort(label, kind="stable")
+    groups = np.split(order, np.flatnonzero(np.diff(label[order])) + 1)
+    out = []
+    for g in groups:   # trimesh's submesh can take gigabytes too
+        used, faces = np.unique(mesh.faces[g], return_inverse=True)
+        out.append(trimesh.Trimesh(mesh.vertices[used], faces.reshape(-1, 3), process=False))
+    return out
+
+
 def to_solids(mesh: trimesh.Trimesh, label: str, method: str = "auto") -> tuple[list[Solid], str]:
     """Solids for `mesh` and the inside method used (`interact.scene.sdf.INSIDE_METHODS`).
 
@@ -144,7 +165,7 @@ def to_solids(mesh: trimesh.Trimesh, label: str, method: str = "auto") -> tuple[
         closed = mesh.copy()
         if not closed.is_watertight:
             trimesh.repair.fill_holes(closed)
-        pieces = closed.split(only_watertight=False) if closed.body_count <= _MAX_PIECES else [closed]
+        pieces = _pieces(closed) if closed.body_count <= _MAX_PIECES else [closed]
         if len(pieces) and all(p.is_watertight for p in pieces):
             for p in pieces:
                 if p.volume < 0:
