@@ -24,25 +24,26 @@ FLAT = 0.975          # |n . axis| of a flat triangle
 OTHER_UP = 1.3        # the other axis must face this many times more flat area to overturn the convention ...
 OTHER_UP_UNNAMED = 1.6   # ... when the name says no kind to check the size against
 
-# kind -> (name words, (min, max) height, (min, max) longest side or None), metres; the first kind
-# whose word is in the object's name counts
+# kind -> (name words, (min, max) height, (min, max) longest side or None (metres), whether its
+# largest flat areas face up: a table's top does, a cabinet's or a chair's sides need not); the
+# first kind whose word is in the object's name counts
 KINDS = (
-    ("armchair", ("armchair", "egg", "recliner", "lounge"), (0.6, 1.3), None),
-    ("sofa", ("sofa", "couch", "settee", "loveseat"), (0.55, 1.2), (1.2, 3.6)),
-    ("stool", ("stool",), (0.35, 0.95), None),
-    ("bench", ("bench",), (0.35, 1.0), (0.8, 3.0)),
-    ("chair", ("chair", "seat"), (0.65, 1.3), None),
-    ("bed", ("bed", "mattress"), (0.25, 1.5), (1.8, 2.5)),
-    ("desk", ("desk", "workstation"), (0.65, 1.9), (0.6, 2.4)),
-    ("toilet", ("toilet", "wc"), (0.6, 1.0), None),
-    ("counter", ("counter", "worktop", "countertop"), (0.8, 2.5), None),
-    ("cabinet", ("cabinet", "cupboard", "wardrobe", "dresser", "shelf", "bookcase"), (0.4, 2.5), None),
-    ("table", ("table",), (0.35, 1.15), (0.4, 4.0)),
-    ("door", ("door",), (1.9, 2.6), None),
-    ("stairs", ("stair", "stairs", "steps", "staircase"), (0.3, 6.0), None),
-    ("car", ("car", "truck", "van", "pickup", "suv"), (1.2, 2.5), (3.0, 7.0)),
-    ("motorcycle", ("motorcycle", "motorbike", "bike", "scooter"), (0.8, 1.6), (1.5, 2.6)),
-    ("room", ("room", "kitchen", "office", "house", "apartment", "hall", "bathroom", "bedroom"), (2.0, 8.0), None),
+    ("armchair", ("armchair", "egg", "recliner", "lounge"), (0.6, 1.3), None, False),
+    ("sofa", ("sofa", "couch", "settee", "loveseat"), (0.55, 1.2), (1.2, 3.6), True),
+    ("stool", ("stool",), (0.35, 0.95), None, True),
+    ("bench", ("bench",), (0.35, 1.0), (0.8, 3.0), True),
+    ("chair", ("chair", "seat"), (0.65, 1.3), None, False),
+    ("bed", ("bed", "mattress"), (0.25, 1.5), (1.8, 2.5), True),
+    ("desk", ("desk", "workstation"), (0.65, 1.9), (0.6, 2.4), True),
+    ("toilet", ("toilet", "wc"), (0.6, 1.0), None, False),
+    ("counter", ("counter", "worktop", "countertop"), (0.8, 2.5), None, True),
+    ("cabinet", ("cabinet", "cupboard", "wardrobe", "dresser", "shelf", "bookcase"), (0.4, 2.5), None, False),
+    ("table", ("table",), (0.35, 1.15), (0.4, 4.0), True),
+    ("door", ("door",), (1.9, 2.6), None, False),
+    ("stairs", ("stair", "stairs", "steps", "staircase"), (0.3, 6.0), None, True),
+    ("car", ("car", "truck", "van", "pickup", "suv"), (1.2, 2.5), (3.0, 7.0), False),
+    ("motorcycle", ("motorcycle", "motorbike", "bike", "scooter"), (0.8, 1.6), (1.5, 2.6), False),
+    ("room", ("room", "kitchen", "office", "house", "apartment", "hall", "bathroom", "bedroom"), (2.0, 8.0), None, True),
 )
 
 
@@ -89,8 +90,8 @@ def dims(mesh: trimesh.Trimesh, R: np.ndarray) -> tuple[float, float, float]:
 
 def guess_up(mesh: trimesh.Trimesh, path: Path | None, name: str, rotation) -> tuple[str, str]:
     """(up axis, why): the file's convention unless the other of Y and Z faces `OTHER_UP` times
-    more flat area (`OTHER_UP_UNNAMED` and the most of any axis for a mesh of no known kind), or
-    only the other makes the named kind a plausible size."""
+    more flat area for a kind whose largest flat areas face up (`OTHER_UP_UNNAMED` and the most of
+    any axis for a mesh of no known kind), or only the other makes the named kind a plausible size."""
     usual, why = convention(path)
     other = "z" if usual == "y" else "y"
     axis = {"y": 1, "z": 2}
@@ -102,7 +103,8 @@ def guess_up(mesh: trimesh.Trimesh, path: Path | None, name: str, rotation) -> t
     largest = a_other >= flat_area(mesh, 0)
     if kind is None and a_other >= OTHER_UP_UNNAMED * max(a_usual, 1e-12) and largest:
         return other, f"its largest flat area faces +{other.upper()}, not +{usual.upper()} as {why}"
-    if kind is not None and a_other >= OTHER_UP * max(a_usual, 1e-12) and (fits(other) or not fits(usual)):
+    if kind is not None and kind[4] and a_other >= OTHER_UP * max(a_usual, 1e-12) \
+            and (fits(other) or not fits(usual)):
         return other, f"its largest flat area faces +{other.upper()}, not +{usual.upper()} as {why}"
     if kind is not None and not fits(usual) and fits(other):
         return other, f"only then is a {kind[0]} a {kind[0]}'s size"

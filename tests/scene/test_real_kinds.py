@@ -130,3 +130,22 @@ def test_z_up_gltf_by_its_flat_area(tmp_path):
     s = Scene.load(tmp_path / "table.glb")
     assert abs(s.bounds[1, 2] - s.bounds[0, 2] - 0.75) < 0.01
     assert any("Z-up" in n for n in s.object("table").notes)
+
+
+def test_a_support_the_scene_lacks_is_reported_missing(tmp_path):
+    """A tall closed cabinet has no top anyone sits on: "sitting on the kitchen counter" must not
+    quietly become sitting on the floor."""
+    s = load(tmp_path, "cabinet", box([0, 0, 0], [0.6, 1.2, 1.6]))
+    intent = parse("sitting on the kitchen counter", s)
+    assert len(intent.missing) == 1 and intent.missing[0]["named"].endswith("counter"), intent.missing
+
+
+def test_scalar_floor_in_a_spec_and_legend_rows(tmp_path):
+    from interact.viz.legend import part_rows
+
+    chair(seat=0.45).export(tmp_path / "chair.ply")
+    (tmp_path / "s.yaml").write_text("floor: 0.05\nobjects:\n  - {name: chair, mesh: chair.ply}\n")
+    s = Scene.load(tmp_path / "s.yaml")
+    assert abs(s.floor_height - 0.05) < 1e-9
+    rows = dict((text.split(" ")[0], text) for _, text in part_rows(s, {p: (1, 0, 0) for p in s.part_names()}))
+    assert "sit" in rows["seat"] and "(seat)" in rows["seat"] and "backrest" in rows
