@@ -333,7 +333,8 @@ def _piece_bottoms(mesh) -> dict:
 def _floor_patch(mesh, patches: list[Patch], bottoms: dict, walk_in: bool) -> Patch | None:
     """The floor in the mesh, as people mean it: a large low surface with head room above that the
     other pieces stand on (a room's floor, a slab's top), the one most pieces rest on (the
-    largest if none do; higher than 0.2 m above the bottom only in a room); stray geometry below it (a leftover cube, a ground plane) is not it."""
+    largest if none do; higher than 0.2 m above the bottom only in a room); stray geometry below
+    it (a leftover cube, a ground plane) is not it."""
     lo, hi = mesh.bounds
     footprint = float(np.prod(hi[:2] - lo[:2]))
     rests = bottoms["below"][bottoms["gap"] <= 0.05]

@@ -62,7 +62,8 @@ def load_parts(name_or_path, up=None, scale=None, on_floor=None, floor=None) -> 
                             f"({', '.join(MESH_SUFFIXES)}) or a PROX NAME.json / NAME_sdf.npy")
     if text in builtin_names():
         if options:
-            raise InteractError(f"scene {text}: --up/--scale/--on-floor/--floor place a mesh file, not a built-in scene")
+            raise InteractError(f"scene {text}: --up/--scale/--on-floor/--floor place a mesh file, "
+                                "not a built-in scene")
         return spec_parts(read_yaml(SCENES_DIR / f"{text}.yaml"), SCENES_DIR / f"{text}.yaml")
     raise InteractError(f"unknown scene {text!r}: no such file and not a built-in scene "
                         f"(built-ins: {', '.join(builtin_names())})")

@@ -43,7 +43,8 @@ KINDS = (
     ("stairs", ("stair", "stairs", "steps", "staircase"), (0.3, 6.0), None, True),
     ("car", ("car", "truck", "van", "pickup", "suv"), (1.2, 2.5), (3.0, 7.0), False),
     ("motorcycle", ("motorcycle", "motorbike", "bike", "scooter"), (0.8, 1.6), (1.5, 2.6), False),
-    ("room", ("room", "kitchen", "office", "house", "apartment", "hall", "bathroom", "bedroom"), (2.0, 8.0), None, True),
+    ("room", ("room", "kitchen", "office", "house", "apartment", "hall", "bathroom", "bedroom"), (2.0, 8.0), None,
+     True),
 )
 
 

@@ -26,7 +26,7 @@ def preview(result, out_path, size=(560, 480)) -> Path:
             continue
         for name, mesh in obj.parts.items():
             if obj.type == "floor":
-                mesh = _floor_patch(result.vertices)
+                mesh = _floor_patch(result.vertices, result.scene.floor_height)
             elif np.any(mesh.bounds[0] > hi) or np.any(mesh.bounds[1] < lo):
                 continue  # far from the body
             meshes.append((mesh, PART_RGB if name in requested else SCENE_RGB))
@@ -80,13 +80,13 @@ def body_azimuth(joints: np.ndarray) -> float:
     return float(np.degrees(np.arctan2(fwd[0], -fwd[1])))
 
 
-def _floor_patch(vertices: np.ndarray, half: float = 1.5):
-    """A finite floor square under the body (the scene floor may be huge)."""
+def _floor_patch(vertices: np.ndarray, height: float = 0.0, half: float = 1.5):
+    """A finite floor square under the body at the scene's floor `height` (the scene floor may be huge)."""
     import trimesh
 
     c = vertices.mean(0)
     box = trimesh.creation.box(extents=(2 * half, 2 * half, 0.02))
-    box.apply_translation((c[0], c[1], -0.01))
+    box.apply_translation((c[0], c[1], height - 0.01))
     return box
 
 

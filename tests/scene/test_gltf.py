@@ -37,7 +37,8 @@ def _compressed_box(scale: float = 0.5) -> tuple[bytes, trimesh.Trimesh]:
     ext = "EXT_meshopt_compression"
     doc = {"asset": {"version": "2.0"}, "extensionsUsed": [ext, "KHR_mesh_quantization"],
            "extensionsRequired": [ext, "KHR_mesh_quantization"],
-           "buffers": [{"byteLength": len(comp)}, {"byteLength": idx.nbytes + 4 + q.nbytes, "extensions": {ext: {"fallback": True}}}],
+           "buffers": [{"byteLength": len(comp)},
+                       {"byteLength": idx.nbytes + 4 + q.nbytes, "extensions": {ext: {"fallback": True}}}],
            "bufferViews": [
                {"buffer": 1, "byteOffset": 0, "byteLength": idx.nbytes,
                 "extensions": {ext: {"buffer": 0, "byteOffset": 0, "byteLength": len(enc_i), "mode": "TRIANGLES",

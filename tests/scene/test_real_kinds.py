@@ -21,7 +21,8 @@ def legs(x0, x1, y0, y1, z0, z1, t=0.04):
 
 
 def chair(x=0.0, y=0.0, seat=0.45, turn=0.0):
-    parts = [box([-0.22, -0.22, seat - 0.04], [0.22, 0.22, seat]), box([-0.22, -0.22, seat], [0.22, -0.18, seat + 0.45])]
+    parts = [box([-0.22, -0.22, seat - 0.04], [0.22, 0.22, seat]),
+             box([-0.22, -0.22, seat], [0.22, -0.18, seat + 0.45])]
     parts += legs(-0.22, 0.22, -0.22, 0.22, 0.0, seat - 0.04)
     m = trimesh.util.concatenate(parts)
     m.apply_transform(trimesh.transformations.rotation_matrix(turn, [0, 0, 1]))
