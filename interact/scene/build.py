@@ -341,8 +341,8 @@ def placement(raw, mesh: trimesh.Trimesh, main: Path | None, name: str, path) ->
     scale = raw.get("scale")
     if scale is None or str(scale) == "auto":
         scale, why = guess_scale(m, name)
-        if scale != 1.0:
-            notes.append(f"{name}: {why} (give --scale 1 / `scale: 1` to keep its units)")
+        if why != "metres":
+            notes.append(f"{name}: {why}" + (" (give --scale 1 / `scale: 1` to keep its units)" if scale != 1 else ""))
     try:
         scale = float(scale)
     except (TypeError, ValueError):

@@ -23,6 +23,7 @@ UNITS = ((1.0, "metres"), (0.01, "centimetres"), (0.001, "millimetres"), (0.0254
 FLAT = 0.975          # |n . axis| of a flat triangle
 OTHER_UP = 1.3        # the other axis must face this many times more flat area to overturn the convention ...
 OTHER_UP_UNNAMED = 1.6   # ... when the name says no kind to check the size against
+REDUCED = (1.4, 2.6)  # a named model this many times smaller than its kind's usual size is a scale model
 
 # kind -> (name words, (min, max) height, (min, max) longest side or None (metres), whether its
 # largest flat areas face up: a table's top does, a cabinet's or a chair's sides need not); the
@@ -107,7 +108,7 @@ def guess_up(mesh: trimesh.Trimesh, path: Path | None, name: str, rotation) -> t
     if kind is not None and kind[4] and a_other >= OTHER_UP * max(a_usual, 1e-12) \
             and (fits(other) or not fits(usual)):
         return other, f"its largest flat area faces +{other.upper()}, not +{usual.upper()} as {why}"
-    if kind is not None and not fits(usual) and fits(other):
+    if kind is not None and not fits(usual) and fits(other) and a_other > a_usual:
         return other, f"only then is a {kind[0]} a {kind[0]}'s size"
     return usual, why
 
@@ -128,7 +129,10 @@ def guess_scale(mesh: trimesh.Trimesh, name: str) -> tuple[float, str]:
     lo, hi = kind[3] if kind[3] else kind[2]
     value = longest if kind[3] else h
     factor = float(np.sqrt(lo * hi) / value)
-    nice = round(factor * 2) / 2 if factor >= 1 else 1 / (round(2 / factor) / 2)
     what = "long" if kind[3] else "tall"
+    if not REDUCED[0] <= factor <= REDUCED[1] or kind[0] == "room":
+        return 1.0, (f"{value:.3g} units {what}: no unit makes it a {kind[0]}'s size ({lo:g}-{hi:g} m {what}); "
+                     "kept as metres (give --scale F / `scale: F`)")
+    nice = round(factor * 2) / 2
     return nice, (f"{value:.3g} units {what}: no unit makes it a {kind[0]}'s size ({lo:g}-{hi:g} m {what}), "
                   f"so it is a model at reduced size: scaled by {nice:g} to that size")
