@@ -150,3 +150,14 @@ def test_scalar_floor_in_a_spec_and_legend_rows(tmp_path):
     assert abs(s.floor_height - 0.05) < 1e-9
     rows = dict((text.split(" ")[0], text) for _, text in part_rows(s, {p: (1, 0, 0) for p in s.part_names()}))
     assert "sit" in rows["seat"] and "(seat)" in rows["seat"] and "backrest" in rows
+
+
+def test_floor_option_on_the_command_line(tmp_path, capsys):
+    from interact.cli import main
+
+    table().export(tmp_path / "table.ply")
+    assert main(["scene", "info", str(tmp_path / "table.ply"), "--floor", "0.3"]) == 0
+    captured = capsys.readouterr()
+    assert "floor at z = 0.300" in captured.err
+    assert main(["scene", "info", "bench", "--floor", "0.3"]) == 2
+    assert "--floor" in capsys.readouterr().err
