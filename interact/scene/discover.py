@@ -100,7 +100,7 @@ class Discovery:
         return found + f"; stands at z = {self.ground:.3f}"
 
 
-DISCOVERY_VERSION = 3
+DISCOVERY_VERSION = 4
 
 
 def cached_discover(mesh: trimesh.Trimesh, walk_in: bool, floor: float | None = None) -> Discovery:
@@ -648,11 +648,14 @@ def _walls(mesh, normals, taken, floor_z: float, scene, most: int = 8):
     if len(vert) == 0:
         return []
     n = normals[vert, :2] / np.maximum(np.linalg.norm(normals[vert, :2], axis=1, keepdims=True), 1e-9)
-    theta = np.mod(np.arctan2(n[:, 1], n[:, 0]), np.pi)
+    # one direction bin per 5 degrees of normal (either way round); distance along the bin's own
+    # direction, so that normals either side of 0/180 degrees measure the same way
+    theta_bin = np.round(np.mod(np.arctan2(n[:, 1], n[:, 0]), np.pi) / np.radians(5)).astype(np.int64) % 36
+    theta = theta_bin * np.radians(5)
     canon = np.stack([np.cos(theta), np.sin(theta)], 1)
     c = mesh.triangles_center[vert]
     rho = np.sum(canon * c[:, :2], 1)
-    key = np.stack([np.round(theta / np.radians(5)) % 36, np.round(rho / 0.05)], 1).astype(np.int64)
+    key = np.stack([theta_bin, np.round(rho / 0.05)], 1).astype(np.int64)
     uniq, inv = np.unique(key, axis=0, return_inverse=True)
     inv = inv.ravel()
     area = np.bincount(inv, weights=mesh.area_faces[vert], minlength=len(uniq))
@@ -666,7 +669,7 @@ def _walls(mesh, normals, taken, floor_z: float, scene, most: int = 8):
         if zs.max() - max(zs.min(), floor_z) < 1.5:
             continue
         nrm = canon[inv == g][0]
-        mid = c[inv == g].mean(0)
+        mid = np.average(c[inv == g], axis=0, weights=mesh.area_faces[faces])
         inward = nrm if (centre - mid[:2]) @ nrm >= 0 else -nrm
         start = np.array([mid[0] + 0.02 * inward[0], mid[1] + 0.02 * inward[1], floor_z + 1.0])
         ray = np.concatenate([start, [inward[0], inward[1], 0.0]])[None].astype(np.float32)
