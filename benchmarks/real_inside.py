@@ -21,7 +21,7 @@ def independent_non_collision(scene, vertices) -> float:
     import numpy as np
     import trimesh
 
-    from interact.scene.meshes import clean, walk_in
+    from interact.scene.meshes import clean, pieces, walk_in
 
     inside = np.zeros(len(vertices), bool)
     floor = scene.floor_height
@@ -31,7 +31,7 @@ def independent_non_collision(scene, vertices) -> float:
         if o.type == "floor":
             continue
         whole = clean(trimesh.util.concatenate(list(o.parts.values())))
-        for piece in whole.split(only_watertight=False):
+        for piece in pieces(whole):
             if walk_in(piece) or len(piece.faces) < 4:
                 continue
             lo, hi = piece.bounds

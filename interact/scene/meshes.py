@@ -128,7 +128,7 @@ def walk_in(mesh: trimesh.Trimesh) -> bool:
     return bool(min(ext[0], ext[1]) >= WALK_IN[0] and ext[2] >= WALK_IN[1])
 
 
-def _pieces(mesh: trimesh.Trimesh) -> list[trimesh.Trimesh]:
+def pieces(mesh: trimesh.Trimesh) -> list[trimesh.Trimesh]:
     """The connected pieces of `mesh` (faces joined by shared edges); trimesh's own split can take
     gigabytes on a mesh of many open pieces."""
     from scipy.sparse import coo_matrix
@@ -165,12 +165,12 @@ def to_solids(mesh: trimesh.Trimesh, label: str, method: str = "auto") -> tuple[
         closed = mesh.copy()
         if not closed.is_watertight:
             trimesh.repair.fill_holes(closed)
-        pieces = _pieces(closed) if closed.body_count <= _MAX_PIECES else [closed]
-        if len(pieces) and all(p.is_watertight for p in pieces):
-            for p in pieces:
+        parts = pieces(closed) if closed.body_count <= _MAX_PIECES else [closed]
+        if len(parts) and all(p.is_watertight for p in parts):
+            for p in parts:
                 if p.volume < 0:
                     p.invert()
-            return [Solid(p, method="closed") for p in pieces], "closed"
+            return [Solid(p, method="closed") for p in parts], "closed"
         if method == "closed":
             warnings.warn(f"{label}: the mesh is not closed; its inside comes from winding numbers instead",
                           stacklevel=3)
