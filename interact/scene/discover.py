@@ -100,7 +100,7 @@ class Discovery:
         return found + f"; stands at z = {self.ground:.3f}"
 
 
-DISCOVERY_VERSION = 4
+DISCOVERY_VERSION = 5
 
 
 def cached_discover(mesh: trimesh.Trimesh, walk_in: bool, floor: float | None = None) -> Discovery:
@@ -351,18 +351,19 @@ def _floor_patch(mesh, patches: list[Patch], bottoms: dict, walk_in: bool) -> Pa
 def _standing_level(mesh, bottoms: dict) -> float:
     """Where a mesh with no floor of its own stands: the lowest height at which pieces with nothing
     right below them touch down, passing over a level whose pieces stand apart (in plan) from
-    everything higher, such as a leftover cube beside a table and its chairs (wheels, legs and
-    feet stand under what they carry)."""
+    everything higher while more pieces touch down at a higher level, such as a leftover cube
+    beside a table and its chairs (wheels, legs and feet stand under what they carry)."""
     grounded = np.flatnonzero(bottoms["gap"] > 0.05)
     if len(grounded) == 0:
         return float(mesh.bounds[0, 2])
     z, lo, hi = bottoms["z"], bottoms["lo"] - 0.02, bottoms["hi"] + 0.02
     order = grounded[np.argsort(z[grounded])]
     level = np.concatenate([[0], np.cumsum(np.diff(z[order]) > 0.03)])
+    counts = np.bincount(level)
     for k in range(level[-1] + 1):
         here = order[level == k]
         higher = np.flatnonzero(z > z[here].max() + 0.03)
-        if len(higher) == 0 or level[-1] == k:
+        if len(higher) == 0 or k == level[-1] or counts[k + 1:].max() <= counts[k]:
             return float(z[here].min())
         overlap = ((lo[here, None] <= hi[None, higher]) & (hi[here, None] >= lo[None, higher])).all(-1)
         if overlap.any():
