@@ -100,7 +100,7 @@ class Discovery:
         return found + f"; stands at z = {self.ground:.3f}"
 
 
-DISCOVERY_VERSION = 5
+DISCOVERY_VERSION = 6
 
 
 def cached_discover(mesh: trimesh.Trimesh, walk_in: bool, floor: float | None = None) -> Discovery:
@@ -229,7 +229,7 @@ def discover(mesh: trimesh.Trimesh, walk_in: bool, floor: float | None = None) -
         nouns = _words(cls)
         if not walk_in and fam and per_family[fam] == 1:
             nouns = tuple(dict.fromkeys(nouns + tuple(w for c in FAMILIES[fam] for w in _words(c))))
-        out.affordances += _extra_affordances(key, cls, p.affords, numbered, nouns)
+        out.affordances += _extra_affordances(key, cls, p.affords, nouns)
         if cls == "perch":
             f3 = np.append(around[2] if around else _open_side(o3d_scene, p, floor_z), 0.0)
             out.fronts[key] = (f3, f3)
@@ -757,15 +757,16 @@ def _seat_affordances(key: str, cls: str, extra: dict, numbered: bool, nouns=Non
     return out
 
 
-def _extra_affordances(key: str, cls: str, affords: set, numbered: bool, nouns) -> list[Affordance]:
+def _extra_affordances(key: str, cls: str, affords: set, nouns) -> list[Affordance]:
     """What a surface affords beyond its class: lying on a long table or counter, hands on a high
-    seat (its class's own affordances come from `_seat_affordances` / `_surface_affordances`)."""
+    seat (its class's own affordances come from `_seat_affordances` / `_surface_affordances`); their
+    actions always carry the part's name, so they never clash with another part's."""
     out = []
     if "lie" in affords and cls not in ("bed", "sofa", "bench"):
-        out.append(_aff(_act("lie", key, numbered), [("back", key, "on")], "lying",
+        out.append(_aff(_act("lie", key, True), [("back", key, "on")], "lying",
                         ["lying on the {n}", "lie on the {n}", "stretched out on the {n}"], nouns))
     if "work" in affords and cls in ("seat", "armchair", "bench", "sofa", "bed"):
-        out += [a for a in _surface_affordances(key, "table", numbered, nouns) if a.posture == "standing"]
+        out += [a for a in _surface_affordances(key, "table", True, nouns) if a.posture == "standing"]
     return out
 
 
