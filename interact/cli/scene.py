@@ -19,6 +19,8 @@ def add_placement(p) -> None:
                                    "(default: guessed from its size)")
     p.add_argument("--on-floor", action="store_true", default=None,
                    help="move a mesh file down (or up) so the floor it stands on is at z = 0")
+    p.add_argument("--floor", type=float, metavar="Z",
+                   help="a mesh file's floor is at height Z (metres, after --up/--scale) instead of the one found")
 
 
 def load_scene(name, args):
@@ -28,7 +30,7 @@ def load_scene(name, args):
     from interact.scene import Scene
 
     scene = Scene.load(name, up=getattr(args, "up", None), scale=getattr(args, "scale", None),
-                       on_floor=getattr(args, "on_floor", None))
+                       on_floor=getattr(args, "on_floor", None), floor=getattr(args, "floor", None))
     for o in scene.objects:
         for note in o.notes:
             print(f"interact: {note}", file=sys.stderr)
@@ -127,7 +129,7 @@ def _cmd_show(args) -> int:
     except ValueError:
         raise InteractError(f"--size {args.size!r} is not WxH (e.g. 640x480)") from None
     views = tuple(v.strip() for v in args.views.split(",") if v.strip())
-    items, i = [], 0
+    items, i, colours = [], 0, {}
     for o in scene.objects:
         for part, mesh in o.parts.items():
             if o.type == "floor":
@@ -135,12 +137,19 @@ def _cmd_show(args) -> int:
             elif o.classes and part not in o.classes:      # the undiscovered rest of a mesh
                 items.append((mesh, REST_COLOUR))
             else:
-                items.append((mesh, PART_COLOURS[i % len(PART_COLOURS)]))
+                colours[part] = PART_COLOURS[i % len(PART_COLOURS)]
+                items.append((mesh, colours[part]))
                 i += 1
     rooms = [o for o in scene.objects if o.walk_in]
     room = None if not rooms else np.array([rooms[0].mesh().bounds[0], rooms[0].mesh().bounds[1]])
     out = render_views(items, args.out, views=views, size=(w, h), target=scene.bounds,
                        cut=None if room is None else dict(room=room, floor=scene.floor_height))
+    from interact.viz.legend import add_legend, part_rows
+
+    rows = part_rows(scene, colours)      # every found part with what it affords, beside the views
+    add_legend(out, rows)
     print(f"wrote {out} ({len(items)} parts, views {', '.join(views)}"
           + (", cut away: ceiling and the walls nearest each camera)" if room is not None else ")"))
+    for _, text in rows:
+        print(f"  {text}")
     return 0

@@ -20,7 +20,6 @@ _MAX_PIECES = 256
 
 
 UP_AXES = ("z", "-z", "y", "-y", "x", "-x")
-Y_UP_SUFFIXES = (".glb", ".gltf", ".obj")   # glTF says so; most .obj downloads (and Blender's export) are Y-up
 
 
 def up_rotation(up: str) -> np.ndarray:
@@ -40,28 +39,6 @@ def up_rotation(up: str) -> np.ndarray:
     return np.eye(4)
 
 
-def guess_up(path: Path | None) -> tuple[str, str]:
-    """(up axis, why) for a file that does not say: Y for glTF (the format's rule) and .obj (the
-    usual export), Z for the rest (.ply, .stl, .off: scans and CAD)."""
-    if path is not None and path.suffix.lower() in Y_UP_SUFFIXES:
-        return "y", f"{path.suffix.lower()} files usually are"
-    return "z", "the usual for this file kind"
-
-
-def guess_scale(mesh: trimesh.Trimesh) -> tuple[float, str]:
-    """(factor to metres, unit) from the size: things people use stand 0.3-3 m tall and rooms or
-    grounds up to 50 m, so a mesh 300 or more units tall is in millimetres, 50 or more in
-    centimetres, and 30-50 in centimetres only when it is not much wider than tall (a 40 cm
-    stool, not a 40 m temple ground)."""
-    ext = np.asarray(mesh.extents, float) if len(mesh.vertices) else np.zeros(3)
-    h = float(ext[2])
-    if h >= 300:
-        return 0.001, "millimetres"
-    if h >= 50 or (h >= 30 and max(ext[0], ext[1]) < 3 * h):
-        return 0.01, "centimetres"
-    return 1.0, "m"
-
-
 def check_mesh_path(path: Path, context: str) -> Path:
     if not path.exists():
         raise InteractError(f"{context}: mesh file {path} not found; give a path relative to the spec file")
@@ -70,11 +47,23 @@ def check_mesh_path(path: Path, context: str) -> Path:
     return path
 
 
+def _load(path: Path, context: str, force: str):
+    """trimesh's load, with web glTF (meshopt-compressed, quantized) decoded first."""
+    if path.suffix.lower() in (".glb", ".gltf"):
+        from interact.scene.gltf import open_gltf
+
+        plain = open_gltf(path, context)
+        if plain is not None:
+            return trimesh.load(plain, file_type="glb", force="scene")
+    return trimesh.load(str(path), force=force, process=True)
+
+
 def load_mesh(path: Path, context: str) -> trimesh.Trimesh:
     """The whole file as one mesh (a glTF scene's nodes are flattened with their transforms)."""
     try:
-        loaded = trimesh.load(str(path), force="scene" if path.suffix.lower() in (".glb", ".gltf") else "mesh",
-                              process=True)
+        loaded = _load(path, context, "scene" if path.suffix.lower() in (".glb", ".gltf") else "mesh")
+    except InteractError:
+        raise
     except Exception as exc:  # trimesh raises many kinds
         raise InteractError(f"{context}: cannot read mesh {path} ({type(exc).__name__}: {exc})") from None
     mesh = loaded.dump(concatenate=True) if isinstance(loaded, trimesh.Scene) else loaded
@@ -86,7 +75,9 @@ def load_mesh(path: Path, context: str) -> trimesh.Trimesh:
 def gltf_nodes(path: Path, context: str) -> dict[str, trimesh.Trimesh]:
     """Each geometry node of a glTF file, in world (file) coordinates, keyed by node name."""
     try:
-        scene = trimesh.load(str(path), force="scene")
+        scene = _load(path, context, "scene")
+    except InteractError:
+        raise
     except Exception as exc:
         raise InteractError(f"{context}: cannot read {path} ({type(exc).__name__}: {exc})") from None
     out = {}
@@ -137,6 +128,27 @@ def walk_in(mesh: trimesh.Trimesh) -> bool:
     return bool(min(ext[0], ext[1]) >= WALK_IN[0] and ext[2] >= WALK_IN[1])
 
 
+def pieces(mesh: trimesh.Trimesh) -> list[trimesh.Trimesh]:
+    """The connected pieces of `mesh` (faces joined by shared edges); trimesh's own split can take
+    gigabytes on a mesh of many open pieces."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    adj = mesh.face_adjacency
+    n = len(mesh.faces)
+    count, label = connected_components(coo_matrix((np.ones(len(adj)), (adj[:, 0], adj[:, 1])), shape=(n, n)),
+                                        directed=False)
+    if count == 1:
+        return [mesh]
+    order = np.argsort(label, kind="stable")
+    groups = np.split(order, np.flatnonzero(np.diff(label[order])) + 1)
+    out = []
+    for g in groups:   # trimesh's submesh can take gigabytes too
+        used, faces = np.unique(mesh.faces[g], return_inverse=True)
+        out.append(trimesh.Trimesh(mesh.vertices[used], faces.reshape(-1, 3), process=False))
+    return out
+
+
 def to_solids(mesh: trimesh.Trimesh, label: str, method: str = "auto") -> tuple[list[Solid], str]:
     """Solids for `mesh` and the inside method used (`interact.scene.sdf.INSIDE_METHODS`).
 
@@ -153,12 +165,12 @@ def to_solids(mesh: trimesh.Trimesh, label: str, method: str = "auto") -> tuple[
         closed = mesh.copy()
         if not closed.is_watertight:
             trimesh.repair.fill_holes(closed)
-        pieces = closed.split(only_watertight=False) if closed.body_count <= _MAX_PIECES else [closed]
-        if len(pieces) and all(p.is_watertight for p in pieces):
-            for p in pieces:
+        parts = pieces(closed) if closed.body_count <= _MAX_PIECES else [closed]
+        if len(parts) and all(p.is_watertight for p in parts):
+            for p in parts:
                 if p.volume < 0:
                     p.invert()
-            return [Solid(p, method="closed") for p in pieces], "closed"
+            return [Solid(p, method="closed") for p in parts], "closed"
         if method == "closed":
             warnings.warn(f"{label}: the mesh is not closed; its inside comes from winding numbers instead",
                           stacklevel=3)
