@@ -7,7 +7,9 @@ a hand contact is asked). Then every candidate is verified on the full mesh and 
 
 from __future__ import annotations
 
+import math
 import time
+
 import numpy as np
 import torch
 
@@ -68,21 +70,19 @@ def _solve(intent, scene, body, config, device, progress, timings):
         fingers = stage.hands is True or (stage.hands == "fingertips" and problem.fingertip_contact)
         if fingers and problem.hand_contact and "hands" in params:
             moving.append("hands")
-        leaves = {k: v.detach().clone().requires_grad_(k in moving) for k, v in params.items()}
-        opt = torch.optim.Adam([{"params": [leaves[k]], "lr": stage.lr * LR_SCALE[k]} for k in moving])
+        opt = Adam(params, moving, [stage.lr * LR_SCALE[k] for k in moving])
         for it in range(stage.iters):
-            for group, k in zip(opt.param_groups, moving):
-                group["lr"] = stage.lr * LR_SCALE[k] * annealed(stage.anneal, it, stage.iters)
-            opt.zero_grad(set_to_none=True)
+            leaves = opt.leaves()
             terms = _evaluate(shaped, objective, leaves, seeds, relaxed)
             loss = objective.total(terms)
             loss.sum().backward()
-            opt.step()
+            opt.step(annealed(stage.anneal, it, stage.iters))
             if bar is not None:
                 bar.update(1)
                 if it % 10 == 0:
                     bar.set_description(f"{stage.name}")
                     bar.set_postfix(loss=f"{float(loss.min()):.3f}")
+        leaves = opt.leaves()
         params = {k: v.detach() for k, v in leaves.items()}
         if not all(torch.isfinite(v).all() for v in params.values()):
             raise InteractError("the optimisation diverged (NaN parameters); try a lower learning rate preset")
@@ -117,6 +117,40 @@ def _solve(intent, scene, body, config, device, progress, timings):
     order = rank_candidates(rows)
     timings["verify"] = time.perf_counter() - t0
     return params, problem, [rows[i] for i in order], order, stage_log, out
+
+
+class Adam:
+    """Adam (as `torch.optim.Adam`, no weight decay) over the moving parameter groups packed side
+    by side into one (B, D) tensor: a step is a handful of whole-batch operations, whatever the
+    number of groups, each group with its own learning rate."""
+
+    def __init__(self, params: dict, moving: list[str], lrs: list[float], betas=(0.9, 0.999), eps: float = 1e-8):
+        self.fixed = {k: v.detach() for k, v in params.items() if k not in moving}
+        self.moving = moving
+        self.widths = [params[k].shape[1] for k in moving]
+        self.x = torch.cat([params[k].detach() for k in moving], 1).requires_grad_(True)
+        self.lr = torch.cat([torch.full((w,), lr, device=self.x.device) for w, lr in zip(self.widths, lrs)])
+        self.m = torch.zeros_like(self.x)
+        self.v = torch.zeros_like(self.x)
+        self.betas, self.eps, self.t = betas, eps, 0
+
+    def leaves(self) -> dict[str, torch.Tensor]:
+        """The parameters: views of the packed tensor for the moving groups, constants for the rest."""
+        return {**self.fixed, **dict(zip(self.moving, self.x.split(self.widths, 1)))}
+
+    @torch.no_grad()
+    def step(self, scale: float = 1.0) -> None:
+        """One step with every learning rate times `scale`; clears the gradient."""
+        b1, b2 = self.betas
+        self.t += 1
+        g = self.x.grad
+        if g is None:
+            return
+        self.m.lerp_(g, 1 - b1)
+        self.v.mul_(b2).addcmul_(g, g, value=1 - b2)
+        denom = (self.v.sqrt() / math.sqrt(1 - b2 ** self.t)).add_(self.eps)
+        self.x.addcdiv_(self.m * (self.lr * (-scale / (1 - b1 ** self.t))), denom)
+        self.x.grad = None
 
 
 def annealed(share: float, it: int, iters: int) -> float:
