@@ -18,22 +18,6 @@ import torch.nn.functional as F
 
 from interact.scene.sdf import VoxelGrid
 
-# PyTorch's CPU reductions over a last dimension of 3 are several times slower than the same
-# arithmetic on the three columns, and these run over every body vertex each iteration.
-def _norm3(v: torch.Tensor) -> torch.Tensor:
-    s = v * v
-    return (s[:, 0] + s[:, 1] + s[:, 2]).sqrt_()
-
-
-def _max3(v: torch.Tensor) -> torch.Tensor:
-    return torch.maximum(torch.maximum(v[:, 0], v[:, 1]), v[:, 2])
-
-
-def _apply(p: torch.Tensor, A: torch.Tensor) -> torch.Tensor:
-    """(N,3) @ (3,3), through the batched kernel (faster than a plain mm with an inner size of 3)."""
-    return (p[None] @ A)[0]
-
-
 class SDFGrid:
     """Callable: points (..., 3) world metres -> signed distance (...), negative inside.
 
@@ -57,13 +41,74 @@ class SDFGrid:
     def __call__(self, points: torch.Tensor) -> torch.Tensor:
         shape = points.shape[:-1]
         p = points.reshape(-1, 3).to(self.dtype)
-        vals = [_GridTerm.apply(p, g["vol"], g["A"], g["b"], g["half"], g["lo"], g["hi"]) for g in self._grids]
-        vals += [_BoxTerm.apply(p, c, h, R) for c, h, R in self._boxes]
-        vals += [_apply(p, n[:, None])[:, 0] - o for n, o in self._planes]
-        out = vals[0]
-        for v in vals[1:]:
+        if torch.is_grad_enabled() and p.requires_grad:
+            return _SDF.apply(p, self).reshape(shape)
+        return self._evaluate(p, False)[0].reshape(shape)
+
+    def _evaluate(self, p: torch.Tensor, grad: bool):
+        """(N,) values at points (N, 3) and, with `grad`, their (3, N) gradient: each term on the
+        coordinate planes (element-wise over whole rows, which the CPU runs several times faster
+        than over (N, 3) rows), the gradient kept of the term that is the minimum."""
+        pt = p.detach().T.contiguous()
+        out = g = None
+        for term in [(self._grid_term, e) for e in self._grids] + [(self._box_term, b) for b in self._boxes] + \
+                [(self._plane_term, q) for q in self._planes]:
+            v, gv = term[0](pt, term[1], grad)
+            if out is None:
+                out, g = v, gv
+                continue
+            if grad:
+                take = (v < out).to(v.dtype)
+                g = torch.addcmul(g, take, gv - g)
             out = torch.minimum(out, v)
-        return out.reshape(shape)
+        return out, g
+
+    @staticmethod
+    def _grid_term(pt, e, grad):
+        """Trilinear lookup for the points inside the grid box, the distance to the object's bounds
+        for the rest."""
+        u = torch.addmm(e["b"], e["At"], pt)                # normalised grid coordinates, [-1, 1] on the box
+        a = u.abs()
+        inside = (torch.maximum(torch.maximum(a[0], a[1]), a[2]) <= 1.0).nonzero().squeeze(1)
+        d = [(u[i] - u[i].clamp(e["lo_f"][i], e["hi_f"][i])).mul_(e["half_f"][i]) for i in range(3)]
+        out = torch.addcmul(torch.addcmul(d[0] * d[0], d[1], d[1]), d[2], d[2]).sqrt_()   # metric offset
+        gu = None
+        if grad:   # outside the box: d|offset|/du = offset * half / |offset|
+            inv = out.clamp_min(1e-12).reciprocal()
+            gu = torch.stack([d[i].mul_(inv).mul_(e["half_f"][i]) for i in range(3)])
+        if len(inside):
+            grid = u[:, inside].T.contiguous().view(1, -1, 1, 1, 3)
+            out.index_copy_(0, inside, F.grid_sample(e["vol"], grid, mode="bilinear", padding_mode="border",
+                                                     align_corners=True).view(-1))
+            if grad:
+                _, g_in = torch.ops.aten.grid_sampler_3d_backward(
+                    torch.ones(1, 1, len(inside), 1, 1, dtype=u.dtype, device=u.device), e["vol"], grid, 0, 1, True,
+                    [False, True])
+                gu.index_copy_(1, inside, g_in.view(-1, 3).T)
+        return out, (e["A"] @ gu if grad else None)
+
+    @staticmethod
+    def _box_term(pt, box, grad):
+        """Exact signed distance to an oriented box (centre c, half extents h, rotation R)."""
+        c, h, R = box
+        q = R.T @ (pt - c[:, None])
+        e = q.abs() - h[:, None]
+        ec = e.clamp_min(0.0)
+        outside = torch.addcmul(torch.addcmul(ec[0] * ec[0], ec[1], ec[1]), ec[2], ec[2]).sqrt_()
+        inner = torch.maximum(torch.maximum(e[0], e[1]), e[2])
+        out = outside + inner.clamp_max(0.0)
+        if not grad:
+            return out, None
+        # outside: the offset's direction; inside: the nearest face (ties: measure zero)
+        g_in = (e == inner).to(q.dtype).mul_((outside <= 0).to(q.dtype))
+        gq = ec.mul_(outside.clamp_min(1e-12).reciprocal()).add_(g_in).mul_(q.sign())
+        return out, R @ gq
+
+    @staticmethod
+    def _plane_term(pt, plane, grad):
+        n, o = plane
+        out = (n[:, None] * pt).sum(0) - o
+        return out, (n[:, None].expand(3, pt.shape[1]) if grad else None)
 
     def _grid_entry(self, g: VoxelGrid, R, t) -> dict:
         """Fold pose and normalisation into one affine map: u = p @ A + b lands in [-1, 1]^3 on the box."""
@@ -81,8 +126,9 @@ class SDFGrid:
         lo_in = np.minimum(-1.0 + np.clip(faces_lo, 0.0, None) * scale, 0.0)
         hi_in = np.maximum(1.0 - np.clip(faces_hi, 0.0, None) * scale, lo_in)
         as_t = lambda a: torch.as_tensor(a, dtype=self.dtype, device=self.device)  # noqa: E731
-        return dict(vol=vol[None, None].to(self.device), A=as_t(A), b=as_t(b), half=as_t(1.0 / scale),
-                    lo=as_t(lo_in), hi=as_t(hi_in), spacing=np.asarray(g.spacing, float))
+        return dict(vol=vol[None, None].to(self.device), A=as_t(A), At=as_t(A.T), b=as_t(b)[:, None],
+                    half_f=(1.0 / scale).tolist(), lo_f=lo_in.tolist(), hi_f=hi_in.tolist(),
+                    spacing=np.asarray(g.spacing, float))
 
     def numpy(self, points: np.ndarray, chunk: int = 1_000_000) -> np.ndarray:
         """Evaluate on a numpy array (N,3) or (...,3) without gradients; returns float32 numpy."""
@@ -123,56 +169,20 @@ class SDFGrid:
                 f"{self.nbytes / 2**20:.1f} MiB, device={self.device})")
 
 
-class _GridTerm(torch.autograd.Function):
-    """Trilinear lookup for the points inside the grid box, distance to the object's bounds for
-    the rest, with a hand-written backward (the gradient autograd would give, in fewer passes)."""
+class _SDF(torch.autograd.Function):
+    """The SDF's values, with the gradient worked out alongside them (one pass, no graph of the
+    terms and their minimum)."""
 
     @staticmethod
-    def forward(ctx, p, vol, A, b, half, lo, hi):
-        u = _apply(p, A).add_(b)                      # normalised grid coordinates, [-1, 1] on the box
-        inside = (_max3(u.abs()) <= 1.0).nonzero().squeeze(1)
-        d = (u - torch.maximum(torch.minimum(u, hi), lo)).mul_(half)   # metric offset from the bounds
-        out = _norm3(d)
-        grid = u[inside].view(1, -1, 1, 1, 3)
-        if len(inside):
-            v = F.grid_sample(vol, grid, mode="bilinear", padding_mode="border", align_corners=True).view(-1)
-            out = out.index_copy(0, inside, v)
-        ctx.save_for_backward(vol, grid, inside, d, out, A, half)
+    def forward(ctx, p, sdf):
+        out, g = sdf._evaluate(p, True)
+        ctx.save_for_backward(g)
         return out
 
     @staticmethod
     def backward(ctx, go):
-        vol, grid, inside, d, out, A, half = ctx.saved_tensors
-        # outside the box: d|offset|/du = offset * half / |offset|
-        gu = d * ((go / out.clamp_min(1e-12)).unsqueeze(-1) * half)
-        if len(inside):
-            _, g_in = torch.ops.aten.grid_sampler_3d_backward(go[inside].reshape(1, 1, -1, 1, 1), vol, grid, 0, 1,
-                                                              True, [False, True])
-            gu = gu.index_copy(0, inside, g_in.view(-1, 3))
-        return _apply(gu, A.t()), None, None, None, None, None, None
-
-
-class _BoxTerm(torch.autograd.Function):
-    """Exact signed distance to an oriented box (centre c, half extents h, rotation R)."""
-
-    @staticmethod
-    def forward(ctx, p, c, h, R):
-        q = _apply(p - c, R)
-        e = q.abs() - h
-        ec = e.clamp_min(0.0)
-        outside = _norm3(ec)
-        inner = _max3(e)
-        ctx.save_for_backward(q, e, ec, outside, inner, R)
-        return outside + inner.clamp_max(0.0)
-
-    @staticmethod
-    def backward(ctx, go):
-        q, e, ec, outside, inner, R = ctx.saved_tensors
-        out = (outside > 0)[:, None]
-        g_out = ec / outside.clamp_min(1e-12)[:, None]
-        g_in = (e == inner[:, None]).to(q.dtype)         # the face nearest inside (ties: measure zero)
-        gq = torch.where(out, g_out, g_in).mul_(torch.sign(q)).mul_(go[:, None])
-        return _apply(gq, R.t()), None, None, None
+        (g,) = ctx.saved_tensors
+        return (g * go).T, None
 
 
 def voxel_grid_term(grid: VoxelGrid):
