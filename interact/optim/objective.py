@@ -70,14 +70,37 @@ def softmin(x: torch.Tensor, tau: float, dim: int = -1) -> torch.Tensor:
     return -tau * torch.logsumexp(-x / tau, dim=dim)
 
 
-def contact_distance(t, pts: torch.Tensor) -> torch.Tensor:
+def contact_queries(t, pts: torch.Tensor) -> list:
+    """The SDF lookups `contact_distance` needs: target `t`'s part at the points and, for a part
+    with a contact normal, at the points moved BENEATH along it."""
+    if t.normal is None or t.is_support:
+        return [(t.grid, pts)]
+    return [(t.grid, pts), (t.grid, pts - BENEATH * t.normal)]
+
+
+def contact_distance(t, pts: torch.Tensor, values: list | None = None) -> torch.Tensor:
     """(B, n) how far points are from touching target `t`'s object part: |SDF|, and for a part
     with a contact normal, also how far the part is from lying just beneath each point (so a
-    fingertip on the keys' front edge is not touching them: on the face, not its edge)."""
-    d = t.grid(pts).abs()
-    if t.normal is not None and not t.is_support:
-        d = d + torch.relu(t.grid(pts - BENEATH * t.normal) + 0.5 * BENEATH)
+    fingertip on the keys' front edge is not touching them: on the face, not its edge).
+    `values`: the lookups of `contact_queries`, when already made."""
+    values = lookup(contact_queries(t, pts)) if values is None else values
+    d = values[0].abs()
+    if len(values) > 1:
+        d = d + torch.relu(values[1] + 0.5 * BENEATH)
     return d
+
+
+def lookup(queries: list) -> list[torch.Tensor]:
+    """SDF values of (grid, (B, n, 3) points) queries, each grid evaluated once on all its points."""
+    by_grid = {}
+    for k, (grid, pts) in enumerate(queries):
+        by_grid.setdefault(id(grid), (grid, []))[1].append(k)
+    out = [None] * len(queries)
+    for grid, ks in by_grid.values():
+        values = grid(torch.cat([queries[k][1] for k in ks], 1))
+        for k, v in zip(ks, values.split([queries[k][1].shape[1] for k in ks], 1)):
+            out[k] = v
+    return out
 
 
 class Objective:
@@ -170,11 +193,15 @@ class Objective:
         terms = {"penetration": torch.relu(self.margin - d_scene).sum(1) / verts.shape[1] * 100.0}
         contact, on_surface = zero, zero
         options = {}   # group -> option -> (B,) cost: one option of each group touches, the cheapest
-        for t, local, groups in self.targets:
-            if len(local) == 0:
-                continue
-            pts = verts[:, local]
-            d = contact_distance(t, pts)
+        targets = [(t, local, groups, verts[:, local]) for t, local, groups in self.targets if len(local)]
+        centres = [verts[:, palm_ids].mean(1) for _, palm_ids, _ in self.palms]
+        queries = [contact_queries(t, pts) for t, _, _, pts in targets]
+        palm_queries = [(t.grid, c[:, None]) for (t, _, _), c in zip(self.palms, centres) if t.groups is not None]
+        values = lookup([q for qs in queries for q in qs] + palm_queries)   # each grid once, on all its points
+        at = 0
+        for (t, local, groups, pts), qs in zip(targets, queries):
+            d = contact_distance(t, pts, values[at:at + len(qs)])
+            at += len(qs)
             fingers = groups is not None and base_name(t.body_part) == "fingertips"
             if groups is not None:  # every group touches, each a contact of its own (a mean pulled each
                 cost = softmin(d[:, groups], tau=0.003).sum(1)   # fingertip a quarter as hard: they hovered)
@@ -197,18 +224,18 @@ class Objective:
             contact = contact + self.touch_distance(verts)
         terms["contact"] = contact
         palm = zero
-        for t, palm_ids, back_ids in self.palms:
-            centre = verts[:, palm_ids].mean(1)
+        for (t, _, back_ids), centre in zip(self.palms, centres):
             facing = centre - verts[:, back_ids].mean(1)
             cos = (facing @ t.normal) / facing.norm(dim=-1).clamp_min(1e-6)
             palm = palm + torch.relu(cos + PALM_COS) ** 2
             if t.groups is not None:  # fingertips on a face: the palm hovers over it, fingers curved, not on end
-                palm = palm + PALM_PER_METRE * torch.relu(t.grid(centre[:, None])[:, 0] - PALM_LIFT)
+                palm = palm + PALM_PER_METRE * torch.relu(values[at][:, 0] - PALM_LIFT)
+                at += 1
         # both hands on one face sit side by side, not stacked (a hand on the other's back)
-        centres = {}
-        for t, palm_ids, _ in self.palms:
-            centres.setdefault(t.object_part, []).append(verts[:, palm_ids].mean(1))
-        for pair in centres.values():
+        by_face = {}
+        for (t, _, _), centre in zip(self.palms, centres):
+            by_face.setdefault(t.object_part, []).append(centre)
+        for pair in by_face.values():
             if len(pair) == 2:
                 palm = palm + PALM_PER_METRE * torch.relu(HANDS_APART - (pair[0] - pair[1]).norm(dim=-1))
         terms["palm"] = palm
