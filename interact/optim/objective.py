@@ -193,8 +193,13 @@ class Objective:
         terms = {"penetration": torch.relu(self.margin - d_scene).sum(1) / verts.shape[1] * 100.0}
         contact, on_surface = zero, zero
         options = {}   # group -> option -> (B,) cost: one option of each group touches, the cheapest
-        targets = [(t, local, groups, verts[:, local]) for t, local, groups in self.targets if len(local)]
-        centres = [verts[:, palm_ids].mean(1) for _, palm_ids, _ in self.palms]
+        # every vertex the contact and palm terms read, gathered at once (one scatter backward, not one each)
+        kept = [x for x in self.targets if len(x[1])]
+        index = [local for _, local, _ in kept] + [ids for _, palm_ids, back_ids in self.palms for ids in (palm_ids, back_ids)]
+        pieces = verts[:, torch.cat(index)].split([len(i) for i in index], 1) if index else []
+        targets = [(t, local, groups, pts) for (t, local, groups), pts in zip(kept, pieces)]
+        palm_pts = pieces[len(kept):]
+        centres = [palm_pts[2 * k].mean(1) for k in range(len(self.palms))]
         queries = [contact_queries(t, pts) for t, _, _, pts in targets]
         palm_queries = [(t.grid, c[:, None]) for (t, _, _), c in zip(self.palms, centres) if t.groups is not None]
         values = lookup([q for qs in queries for q in qs] + palm_queries)   # each grid once, on all its points
@@ -224,8 +229,8 @@ class Objective:
             contact = contact + self.touch_distance(verts)
         terms["contact"] = contact
         palm = zero
-        for (t, _, back_ids), centre in zip(self.palms, centres):
-            facing = centre - verts[:, back_ids].mean(1)
+        for k, ((t, _, _), centre) in enumerate(zip(self.palms, centres)):
+            facing = centre - palm_pts[2 * k + 1].mean(1)
             cos = (facing @ t.normal) / facing.norm(dim=-1).clamp_min(1e-6)
             palm = palm + torch.relu(cos + PALM_COS) ** 2
             if t.groups is not None:  # fingertips on a face: the palm hovers over it, fingers curved, not on end
