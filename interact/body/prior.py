@@ -47,7 +47,7 @@ def _mirror(limits):
     return (xl, xh), (-yh, -yl), (-zh, -zl)
 
 
-def joint_limits() -> torch.Tensor:
+def joint_limits(device="cpu") -> torch.Tensor:
     """(21, 3, 2) lower/upper limits of `body_pose` (joints 1..21)."""
     rows = []
     for name in SMPL_BODY_JOINTS[1:]:
@@ -57,7 +57,7 @@ def joint_limits() -> torch.Tensor:
         side, part = name.split("_", 1)
         lim = _LEFT_LIMITS[part]
         rows.append(lim if side == "left" else _mirror(lim))
-    return torch.tensor(rows, dtype=torch.float32)
+    return torch.tensor(rows, dtype=torch.float32, device=device)
 
 
 def limit_penalty(body_pose: torch.Tensor, limits: torch.Tensor) -> torch.Tensor:
@@ -100,18 +100,18 @@ SEED_POSTURES["walking"] = _pose(left_hip=(-20, 0, 0), right_hip=(15, 0, 0), lef
                                  right_knee=(10, 0, 0), **ARMS_DOWN)
 
 
-def seed_pose(posture: str | None) -> torch.Tensor:
+def seed_pose(posture: str | None, device="cpu") -> torch.Tensor:
     """(63,) body_pose to start an optimisation in `posture` (standing when unknown)."""
-    return SEED_POSTURES.get(posture or "standing", SEED_POSTURES["standing"]).clone()
+    return SEED_POSTURES.get(posture or "standing", SEED_POSTURES["standing"]).to(device, copy=True)
 
 
-def relaxed_hand(num_joints: int = 15, side: str = "left", curl: float = 0.25) -> torch.Tensor:
+def relaxed_hand(num_joints: int = 15, side: str = "left", curl: float = 0.25, device="cpu") -> torch.Tensor:
     """(45,) finger pose with a natural slight curl (SMPL-H order: index, middle, pinky, ring, thumb).
 
     Finger flexion is about the joint's z axis: -z curls the left fingers toward the palm, +z the right.
     """
     sign = -1.0 if side == "left" else 1.0
-    pose = torch.zeros(num_joints, 3)
+    pose = torch.zeros(num_joints, 3, device=device)
     pose[:12, 2] = sign * curl                    # four fingers, all three joints
     pose[12:, 2] = sign * curl * 0.4              # thumb: less
     return pose.reshape(-1)

@@ -96,8 +96,8 @@ def rot6d_to_axis_angle(d6: torch.Tensor) -> torch.Tensor:
     return matrix_to_axis_angle(rot6d_to_matrix(d6))
 
 
-def rotation_about(axis: str, angle: float | torch.Tensor, dtype=torch.float32) -> torch.Tensor:
+def rotation_about(axis: str, angle: float | torch.Tensor, dtype=torch.float32, device="cpu") -> torch.Tensor:
     """A (3,3) rotation about a coordinate axis ('x', 'y' or 'z') by `angle` radians."""
-    vec = torch.zeros(3, dtype=dtype)
+    vec = torch.zeros(3, dtype=dtype, device=device)
     vec["xyz".index(axis)] = 1.0
-    return axis_angle_to_matrix(vec * torch.as_tensor(angle, dtype=dtype))
+    return axis_angle_to_matrix(vec * torch.as_tensor(angle, dtype=dtype, device=device))

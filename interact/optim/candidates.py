@@ -26,12 +26,12 @@ def yaw_facing(direction: np.ndarray) -> float:
     return math.atan2(direction[0], -direction[1])
 
 
-def world_rotation(yaw: float, lying: bool, prone: bool = False) -> torch.Tensor:
+def world_rotation(yaw: float, lying: bool, prone: bool = False, device="cpu") -> torch.Tensor:
     """Upright: Rz(yaw) Rx(90). Lying face up: Rz(yaw). Face down: Rz(yaw) Ry(180)."""
-    R = rotation_about("z", yaw)
+    R = rotation_about("z", yaw, device=device)
     if lying:
-        return R @ rotation_about("y", math.pi) if prone else R
-    return R @ rotation_about("x", math.pi / 2)
+        return R @ rotation_about("y", math.pi, device=device) if prone else R
+    return R @ rotation_about("x", math.pi / 2, device=device)
 
 
 def _facing(problem, support_xy: np.ndarray) -> np.ndarray | None:
@@ -135,9 +135,9 @@ def initial_candidates(problem, n: int, seed: int) -> dict[str, torch.Tensor]:
     lying = posture == "lying"
     xy, z_support = _support_points(problem, rng, n)
     on_floor = problem.support is not None and problem.support_on_floor
-    base_pose = seed_pose("sitting_floor" if posture == "sitting" and on_floor else posture)
+    base_pose = seed_pose("sitting_floor" if posture == "sitting" and on_floor else posture, dev)
     seeds = base_pose[None].repeat(n, 1)
-    seeds[1:] += torch.as_tensor(rng.normal(scale=0.08, size=(n - 1, 63)), dtype=torch.float32)
+    seeds[1:] += torch.as_tensor(rng.normal(scale=0.08, size=(n - 1, 63)), dtype=torch.float32, device=dev)
     facing = _facing(problem, xy.mean(0))
     yaws = []
     for i in range(n):
@@ -150,28 +150,26 @@ def initial_candidates(problem, n: int, seed: int) -> dict[str, torch.Tensor]:
             yaws.append(yaw_facing(facing) + rng.normal(scale=0.15))
         else:
             yaws.append(2 * math.pi * i / n + rng.normal(scale=0.05))
-    R = torch.stack([world_rotation(y, lying, problem.prone) for y in yaws])
+    R = torch.stack([world_rotation(y, lying, problem.prone, dev) for y in yaws])
     body = problem.body
     hands = None
     if body.kind != "smpl":
-        hands = torch.cat([relaxed_hand(side="left"), relaxed_hand(side="right")])[None].repeat(n, 1)
+        hands = torch.cat([relaxed_hand(side="left", device=dev), relaxed_hand(side="right", device=dev)])[None].repeat(n, 1)
     # Place: run the seed bodies at the origin, then move their support part onto the target.
     with torch.no_grad():
-        out = pose_bodies(body.shaped(), R.to(dev), seeds.to(dev), None if hands is None else hands.to(dev),
-                          torch.zeros(n, 3, device=dev))
-        verts = out.vertices.cpu()
+        verts = pose_bodies(body.shaped(), R, seeds, hands, torch.zeros(n, 3, device=dev)).vertices
         s = problem.support
         ids = s.vertex_ids if s is not None else problem.sole_ids
-        part = verts[:, torch.as_tensor(ids)]
+        part = verts[:, torch.as_tensor(ids, device=dev)]
         low = (verts if s is None else part)[..., 2].min(1).values
         centre_xy = part[..., :2].mean(1)
-    transl = torch.zeros(n, 3)
-    transl[:, :2] = torch.as_tensor(xy, dtype=torch.float32) - centre_xy
+    transl = torch.zeros(n, 3, device=dev)
+    transl[:, :2] = torch.as_tensor(xy, dtype=torch.float32, device=dev) - centre_xy
     transl[:, 2] = z_support - low + 0.01
     params = {"transl": transl, "orient6d": matrix_to_rot6d(R), "body_pose": seeds.clone()}
     if hands is not None:
         params["hands"] = hands.clone()
-    return {k: v.to(dev) for k, v in params.items()}, seeds.to(dev), (None if hands is None else hands.to(dev))
+    return params, seeds, hands
 
 
 def pose_bodies(shaped, R_root: torch.Tensor, body_pose: torch.Tensor, hands: torch.Tensor | None,

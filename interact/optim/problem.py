@@ -103,8 +103,8 @@ class Problem:
             from interact.text.pose.alignment import AlignmentModel
             from interact.text.language.encoder import encode
 
-            self.align = AlignmentModel.load()
-            self.align_text = torch.as_tensor(encode([", ".join(phrases)])[0])
+            self.align = AlignmentModel.load().to(self.device)
+            self.align_text = torch.as_tensor(encode([", ".join(phrases)])[0], device=self.device)
         implied = self._implied_relations(intent, scene, self.text)
         self.implied = [rel for rel, _ in implied]
         alternative = {id(rel): alt for rel, alt in implied}

@@ -131,8 +131,7 @@ def optimise(text: str, scene, body=None, config: OptimConfig | str | None = Non
         total = sum(s.iters for s in cfg.stages)
         for s in cfg.stages:
             s.iters = max(1, round(s.iters * iters / total))
-    if device.startswith("cuda") and not torch.cuda.is_available():
-        raise InteractError("--device cuda asked but no CUDA device is available; use --device cpu")
+    device = check_device(device)
     t0 = time.perf_counter()
     scene = scene if isinstance(scene, Scene) else Scene.load(scene)
     timings["scene"] = time.perf_counter() - t0
@@ -168,6 +167,23 @@ def optimise(text: str, scene, body=None, config: OptimConfig | str | None = Non
         warnings=list(getattr(intent, "warnings", [])))
     timings["total"] = time.perf_counter() - t_start
     return result
+
+
+def check_device(device) -> str:
+    """`device` as a string torch accepts, or a one-line InteractError (CUDA asked for but absent)."""
+    try:
+        dev = torch.device(device)
+    except (RuntimeError, TypeError):
+        raise InteractError(f"unknown device {device!r}; use cpu or cuda") from None
+    if dev.type == "cuda":
+        if not torch.cuda.is_available():
+            raise InteractError(f"--device {device} asked but no CUDA device is available "
+                                f"(torch {torch.__version__}); use --device cpu")
+        if dev.index is not None and dev.index >= torch.cuda.device_count():
+            raise InteractError(f"--device {device}: only {torch.cuda.device_count()} CUDA device(s) here")
+    elif dev.type != "cpu":
+        raise InteractError(f"unsupported device {device!r}; use cpu or cuda")
+    return str(dev)
 
 
 def to_smplx_params(body, params: dict) -> dict[str, np.ndarray]:

@@ -57,7 +57,7 @@ def _solve(intent, scene, body, config, device, progress, timings):
     timings["candidates"] = time.perf_counter() - t0
 
     stage_log = []
-    survivors = torch.arange(config.candidates)  # original candidate index of each row
+    survivors = torch.arange(config.candidates, device=problem.device)  # original candidate index of each row
     bar = _progress(sum(s.iters for s in config.stages), progress)
     for stage in config.stages:
         t0 = time.perf_counter()

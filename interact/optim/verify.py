@@ -22,7 +22,7 @@ def verify_candidates(problem, verts: torch.Tensor, joints: torch.Tensor, terms:
         for t in problem.targets:
             key = (t.relation.body_part, t.relation.object_part, t.relation.kind)
             # closest approach of this side (0 inside); of its farthest piece when every piece must touch
-            per_side = np.max([np.maximum(t.grid(verts[:, torch.as_tensor(ids)]).cpu().numpy().min(1), 0.0)
+            per_side = np.max([np.maximum(t.grid(verts[:, torch.as_tensor(ids, device=verts.device)]).cpu().numpy().min(1), 0.0)
                                for ids in (t.groups or [t.vertex_ids])], axis=0)
             rel_dist[key] = np.maximum(rel_dist.get(key, per_side), per_side)  # every side must touch
             if t.alternative is not None:
@@ -72,10 +72,10 @@ def _chosen_options(rel_dist: dict, option_of: dict) -> dict:
 def self_contact_distance(verts: torch.Tensor, ids: np.ndarray, surface_ids: np.ndarray, chunk: int = 512) -> np.ndarray:
     """(B,) closest distance on the full mesh between a body part's vertices and a surface of the
     same body (every vertex of the part against every vertex of the surface, in chunks)."""
-    a = verts[:, torch.as_tensor(ids)]
+    a = verts[:, torch.as_tensor(ids, device=verts.device)]
     best = None
     for k in range(0, len(surface_ids), chunk):
-        b = verts[:, torch.as_tensor(surface_ids[k:k + chunk])]
+        b = verts[:, torch.as_tensor(surface_ids[k:k + chunk], device=verts.device)]
         d = torch.cdist(a, b).flatten(1).amin(1)
         best = d if best is None else torch.minimum(best, d)
     return best.cpu().numpy()

@@ -68,7 +68,7 @@ def heading_frame(joints: torch.Tensor) -> torch.Tensor:
     J = JOINT
     left = (joints[:, J["left_hip"]] - joints[:, J["right_hip"]]) + (joints[:, J["left_shoulder"]] - joints[:, J["right_shoulder"]])
     left = torch.stack([left[:, 0], left[:, 1], torch.zeros_like(left[:, 0])], -1)
-    left = F.normalize(left + torch.tensor([1e-6, 0, 0], dtype=left.dtype), dim=-1)
+    left = F.normalize(left + torch.tensor([1e-6, 0, 0], dtype=left.dtype, device=left.device), dim=-1)
     up = torch.zeros_like(left)
     up[:, 2] = 1
     fwd = torch.cross(left, up, dim=-1)
@@ -121,10 +121,15 @@ class AlignmentModel:
         rec_path = path.with_suffix(".json")
         record = json.loads(rec_path.read_text()) if rec_path.is_file() else {}
         cfg = record.get("model", {})
-        enc = PoseEncoder(hidden=cfg.get("hidden", 512), layers=cfg.get("layers", 3))
+        with torch.device("cpu"):   # the weights are read to the CPU; `to` moves them
+            enc = PoseEncoder(hidden=cfg.get("hidden", 512), layers=cfg.get("layers", 3))
         rest = state.pop("rest_joints")
         enc.load_state_dict(state)
         return cls(enc, rest, record)
+
+    def to(self, device) -> "AlignmentModel":
+        """This model with its encoder and skeleton on `device`."""
+        return type(self)(self.encoder.to(device), self.rest.to(device), self.record)
 
     def save(self, path: str | Path, record: dict) -> None:
         from safetensors.torch import save_file
@@ -137,11 +142,11 @@ class AlignmentModel:
         path.with_suffix(".json").write_text(json.dumps(record, indent=2))
 
     # ---- use ------------------------------------------------------------------------------------
-    def _root(self, global_orient, B, dtype):
+    def _root(self, global_orient, B, dtype, device):
         """The root rotation matrices (B,3,3): `global_orient` is axis-angle (B,3), already a
         matrix (B,3,3), or None (upright)."""
         if global_orient is None:
-            global_orient = torch.tensor(TO_WORLD, dtype=dtype).expand(B, 3)
+            global_orient = torch.tensor(TO_WORLD, dtype=dtype, device=device).expand(B, 3)
         if global_orient.shape[-2:] == (3, 3):
             return global_orient
         return axis_angle_to_matrix(global_orient)
@@ -149,13 +154,13 @@ class AlignmentModel:
     def joints(self, body_pose: torch.Tensor, global_orient: torch.Tensor | None = None) -> torch.Tensor:
         B = body_pose.shape[0]
         rot = axis_angle_to_matrix(body_pose.reshape(B, 21, 3))
-        return forward_kinematics(self.rest, rot, self._root(global_orient, B, body_pose.dtype))
+        return forward_kinematics(self.rest, rot, self._root(global_orient, B, body_pose.dtype, body_pose.device))
 
     def embed(self, body_pose: torch.Tensor, global_orient: torch.Tensor | None = None) -> torch.Tensor:
         """(B,384) unit pose embeddings (body_pose (B,63) axis-angle; global_orient world, default upright)."""
         B = body_pose.shape[0]
         rot = axis_angle_to_matrix(body_pose.reshape(B, 21, 3))
-        root = self._root(global_orient, B, body_pose.dtype)
+        root = self._root(global_orient, B, body_pose.dtype, body_pose.device)
         j = forward_kinematics(self.rest, rot, root)
         return self.encoder(pose_features(rot, root, j))
 
@@ -165,13 +170,14 @@ class AlignmentModel:
 
         Differentiable in body_pose; copies=0 scores the pose itself (only for diagnostics).
         """
-        t = torch.as_tensor(np.asarray(text_embedding), dtype=body_pose.dtype) if not torch.is_tensor(text_embedding) \
-            else text_embedding.to(body_pose.dtype)
+        t = torch.as_tensor(np.asarray(text_embedding), dtype=body_pose.dtype, device=body_pose.device) \
+            if not torch.is_tensor(text_embedding) else text_embedding.to(body_pose)
         t = F.normalize(t.reshape(-1, t.shape[-1]), dim=-1)
         B = body_pose.shape[0]
         if copies <= 0:
             return (self.embed(body_pose, global_orient) * t).sum(-1)
-        noise = torch.randn((copies, B, body_pose.shape[1]), generator=generator, dtype=body_pose.dtype) * sigma
+        noise = torch.randn((copies, B, body_pose.shape[1]), generator=generator, dtype=body_pose.dtype,
+                            device=body_pose.device) * sigma
         bp = (body_pose[None] + noise).reshape(copies * B, -1)
         go = None if global_orient is None else \
             global_orient[None].expand(copies, *global_orient.shape).reshape(copies * B, *global_orient.shape[1:])

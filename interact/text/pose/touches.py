@@ -100,7 +100,7 @@ def gaps(model, vertices: torch.Tensor, pairs=CANDIDATES) -> torch.Tensor:
     smp = cache[key]
     V = torch.as_tensor(vertices).float()
     V = V[None] if V.dim() == 2 else V
-    out = torch.empty(V.shape[0], len(key))
+    out = torch.empty(V.shape[0], len(key), device=V.device)
     with torch.no_grad():
         for k in range(len(key)):
             out[:, k] = torch.cdist(V[:, smp.a[k]], V[:, smp.b[k]]).flatten(1).min(1).values
