@@ -6,6 +6,10 @@ Prints bodies/s for forward and forward+backward (gradient w.r.t. pose and trans
 fixed as in the optimiser), batch 1/16/64/256, and the ratio interact/smplx measured in this run.
 Extra rows: zero posedirs (the default body's case), the reduced vertex set (1,000 vertices), and
 a different shape per body (betas (B, 10), as when fitting many people; smplx gets the same betas).
+When `body-models` (PyPI, 0.26) is installed, its PyTorch SMPL runs the same SMPL rows (its shape
+prepared once with `prepare_identity` for one shape, passed per body otherwise; vertices only,
+since its joints are a second call), with its ratio to smplx beside ours, after a check that the
+three libraries give the same vertices.
 """
 
 from __future__ import annotations
@@ -32,6 +36,45 @@ def smplx_model(kind, path, B):
         return smplx.SMPL(model_path=str(path), data_struct=smplx.utils.Struct(**np.load(path)), batch_size=B,
                           num_betas=10)
     return smplx.SMPLX(model_path=str(path), ext="npz", batch_size=B, num_betas=10, use_pca=False)
+
+
+def body_models_smpl(path):
+    """body-models' PyTorch SMPL on `path`, or None when the package is not installed."""
+    try:
+        from body_models.smpl.torch import SMPL
+    except ImportError:
+        return None
+    return SMPL(model_path=str(path))
+
+
+def body_models_call(model, betas, one_shape: bool):
+    """A step function for body-models with smplx-style parameters (vertices only)."""
+    from types import SimpleNamespace
+
+    identity = model.prepare_identity(betas) if one_shape else None
+
+    def call(p):
+        B = p["body_pose"].shape[0]
+        kw = {"identity": identity} if one_shape else {"shape": betas}
+        v = model.forward_vertices(p["body_pose"].reshape(B, 23, 3), pelvis_rotation=p["global_orient"],
+                                   global_translation=p["transl"], **kw)
+        return SimpleNamespace(vertices=v, joints=v[:, :0])
+    return call
+
+
+def agreement(path, bm) -> str:
+    """Largest vertex difference of interact and body-models against smplx, a shape per body."""
+    B = 8
+    p = params_for("smpl", B)
+    betas = torch.randn(B, 10, generator=torch.Generator().manual_seed(2)) * 0.5
+    with torch.no_grad():
+        ref = smplx_model("smpl", path, B)(betas=betas, **p).vertices
+        ours = BodyModel.from_file(path, num_betas=10)(betas=betas, **p).vertices
+        text = f"interact {float((ours - ref).abs().max()):.1e} m"
+        if bm is not None:
+            theirs = body_models_call(bm, betas, one_shape=False)(p).vertices
+            text += f", body-models {float((theirs - ref).abs().max()):.1e} m"
+    return text
 
 
 def params_for(kind, B):
@@ -88,9 +131,14 @@ def main(argv=None):
     min_time = 0.5 if args.quick else 1.5
     tmp = Path(tempfile.mkdtemp())
     print(f"torch {torch.__version__}, {torch.get_num_threads()} threads; bodies/s (higher is better)")
-    print(f"{'model':<22}{'mode':<10}{'B':>5}{'smplx':>10}{'interact':>10}{'ratio':>8}")
+    smpl_path = write_npz(make_arrays("smpl"), tmp / "SMPL_NEUTRAL.npz")
+    bm = body_models_smpl(smpl_path)
+    print("largest vertex difference to smplx (SMPL, a shape per body): " + agreement(smpl_path, bm)
+          + ("" if bm is not None else "; body-models not installed"))
+    head = f"{'model':<22}{'mode':<10}{'B':>5}{'smplx':>10}{'interact':>10}{'ratio':>8}"
+    print(head + (f"{'body-models':>13}{'ratio':>8}" if bm is not None else ""))
     for kind in ("smpl", "smplx"):
-        path = write_npz(make_arrays(kind), tmp / f"{kind.upper()}_NEUTRAL.npz")
+        path = smpl_path if kind == "smpl" else write_npz(make_arrays(kind), tmp / f"{kind.upper()}_NEUTRAL.npz")
         zero_path = write_npz(make_arrays(kind, zero_posedirs=True), tmp / f"{kind}_zero.npz")
         ours = BodyModel.from_file(path, num_betas=10)
         ours_zero = BodyModel.from_file(zero_path, num_betas=10)
@@ -112,13 +160,21 @@ def main(argv=None):
                 per_body = torch.randn(B, 10, generator=torch.Generator().manual_seed(1)) * 0.5
                 steps += [make_step(lambda p: ref(betas=per_body, **p), params, backward),
                           make_step(lambda p: ours(validate=False, betas=per_body, **p), params, backward)]
-                ref_rate, *ours_rates, ref_each, ours_each = rates(steps, B, min_time)
+                theirs = {}
+                if kind == "smpl" and bm is not None:
+                    steps += [make_step(body_models_call(bm, betas.expand(B, -1), one_shape=True), params, backward),
+                              make_step(body_models_call(bm, per_body, one_shape=False), params, backward)]
+                got = rates(steps, B, min_time)
+                if len(got) > 6:
+                    *got, theirs["posedirs"], theirs["betas per body"] = got
+                ref_rate, *ours_rates, ref_each, ours_each = got
                 rows = [(label, ref_rate, r) for (label, _), r in zip(variants, ours_rates)]
                 rows.append(("betas per body", ref_each, ours_each))
                 for label, ref_r, r in rows:
-                    print(f"{kind + ' ' + label:<22}{mode:<10}{B:>5}{ref_r:>10.0f}{r:>10.0f}{r / ref_r:>7.2f}x",
-                          flush=True)
-
+                    line = f"{kind + ' ' + label:<22}{mode:<10}{B:>5}{ref_r:>10.0f}{r:>10.0f}{r / ref_r:>7.2f}x"
+                    if label in theirs:
+                        line += f"{theirs[label]:>13.0f}{theirs[label] / ref_r:>7.2f}x"
+                    print(line, flush=True)
 
 if __name__ == "__main__":
     main()
