@@ -1,9 +1,13 @@
 """Optimiser speed: the piano prompt's core optimisation time against a reference measured in the
 same run (200 Adam iterations of smplx's SMPL at batch 32 on a toy loss), plus the CLI wall time.
 
-    .venv/bin/python benchmarks/optimise.py [--config default] [--no-cli]
+    .venv/bin/python benchmarks/optimise.py [--config default] [--rounds 3] [--device cpu|cuda] [--no-cli]
 
-The goal (issue 6): core time <= 0.5x the reference (aim for 0.25x).
+Reference and core alternate for `--rounds` rounds, so load from other processes hits both; the
+ratio is printed best against best and per round (the spread). On the CPU the time each used of
+the processor (`time.process_time`, both at one thread) is printed too: on a shared machine it
+moves far less than the wall time. On a GPU both run there. The goal (issue 24): core <= 0.25x
+the reference on a 2-core CPU; the whole CLI call under 5 s.
 """
 
 from __future__ import annotations
@@ -24,73 +28,104 @@ sys.path.insert(0, str(ROOT))
 PROMPT = "sitting and playing piano, hands on piano keys, feet flat on the ground"
 
 
-def reference_seconds(iters: int = 200, batch: int = 32) -> float:
-    """smplx SMPL (synthetic file with the real array shapes), Adam on pose/orient/transl, toy loss."""
+def _sync(device):
+    if torch.device(device).type == "cuda":
+        torch.cuda.synchronize()
+
+
+def reference_seconds(device="cpu", iters: int = 200, batch: int = 32) -> tuple[float, float]:
+    """smplx SMPL (synthetic file with the real array shapes), Adam on pose/orient/transl, toy loss:
+    (wall, processor) seconds."""
     import smplx
 
     from tests.body.synthetic import make_arrays, write_npz
 
     path = write_npz(make_arrays("smpl"), Path(tempfile.mkdtemp()) / "SMPL_NEUTRAL.npz")
     model = smplx.SMPL(model_path=str(path), data_struct=smplx.utils.Struct(**np.load(path)), batch_size=batch,
-                       num_betas=10)
-    pose = torch.zeros(batch, 69, requires_grad=True)
-    orient = torch.zeros(batch, 3, requires_grad=True)
-    transl = torch.zeros(batch, 3, requires_grad=True)
-    target = torch.randn(batch, 24, 3) * 0.3
+                       num_betas=10).to(device)
+    pose = torch.zeros(batch, 69, device=device, requires_grad=True)
+    orient = torch.zeros(batch, 3, device=device, requires_grad=True)
+    transl = torch.zeros(batch, 3, device=device, requires_grad=True)
+    target = torch.randn(batch, 24, 3, device=device) * 0.3
     opt = torch.optim.Adam([pose, orient, transl], lr=0.01)
-    t0 = time.perf_counter()
+    _sync(device)
+    t0, c0 = time.perf_counter(), time.process_time()
     for _ in range(iters):
         opt.zero_grad()
         out = model(body_pose=pose, global_orient=orient, transl=transl)
         loss = ((out.joints[:, :24] - target) ** 2).sum() + 1e-3 * (out.vertices ** 2).sum() + (pose ** 2).sum()
         loss.backward()
         opt.step()
-    return time.perf_counter() - t0
+    _sync(device)
+    return time.perf_counter() - t0, time.process_time() - c0
 
 
-def core_seconds(config: str) -> tuple[float, dict]:
+def core_seconds(config: str, device: str, body) -> tuple[float, float, object]:
+    """Wall seconds of the optimisation stages, processor seconds of the whole `optimise` call
+    (stages, setup and verification: an upper bound), and the result."""
     from interact.optim.run import optimise
 
-    result = optimise(PROMPT, "piano_room", config=config)  # warm caches (SDF grids, embeddings)
-    result = optimise(PROMPT, "piano_room", config=config)
-    core = sum(v for k, v in result.timings.items() if k.startswith("stage_"))
-    return core, result
+    _sync(device)
+    t0, c0 = time.perf_counter(), time.process_time()
+    result = optimise(PROMPT, "piano_room", body=body, config=config, device=device)
+    _sync(device)
+    stages = sum(v for k, v in result.timings.items() if k.startswith("stage_"))
+    return stages, time.process_time() - c0, result
 
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--config", default="default")
+    ap.add_argument("--device", default="cpu")
+    ap.add_argument("--rounds", type=int, default=3)
     ap.add_argument("--no-cli", action="store_true", help="skip the CLI wall-time run")
     args = ap.parse_args(argv)
+    from interact.body import BodyModel
+    from interact.optim.run import optimise
+
+    cpu = torch.device(args.device).type == "cpu"
+    body = BodyModel.load(None).to(args.device)
+    optimise(PROMPT, "piano_room", body=body, config=args.config, device=args.device)   # warm caches
     threads = torch.get_num_threads()
-    # the reference at its best thread count (on a busy 2-core machine one thread can be faster)
-    refs = {}
-    for n in sorted({threads, 1}):
-        torch.set_num_threads(n)
-        refs[n] = reference_seconds()
-    torch.set_num_threads(threads)
-    n_best = min(refs, key=refs.get)
-    ref = refs[n_best]
-    core, result = core_seconds(args.config)
-    # the reference again after ours (the machine's speed drifts): keep its fastest run
-    torch.set_num_threads(n_best)
-    refs[n_best] = min(refs[n_best], reference_seconds())
-    torch.set_num_threads(threads)
-    ref = refs[n_best]
+    counts = sorted({threads, 1}) if cpu else [threads]
+    refs, cores, first = [], [], {}
+    for r in range(args.rounds):
+        if r == 0:   # the reference at its best thread count (on a busy 2-core machine one thread can be faster)
+            for n in counts:
+                torch.set_num_threads(n)
+                first[n] = reference_seconds(args.device)
+            n_best = min(first, key=lambda n: first[n][0])
+            refs.append(first[n_best])
+        else:
+            torch.set_num_threads(n_best)
+            refs.append(reference_seconds(args.device))
+        torch.set_num_threads(threads)
+        *times, result = core_seconds(args.config, args.device, body)
+        cores.append(times)
+    ref, core = min(w for w, _ in refs), min(w for w, _ in cores)
+    per_round = sorted(c[0] / f[0] for c, f in zip(cores, refs))
     best = result.best
+    print(f"device {args.device}" + (f" ({torch.cuda.get_device_name()})" if not cpu else "")
+          + f", torch {torch.__version__}, {args.rounds} rounds")
     print("reference (smplx SMPL, B=32, 200 Adam iterations): "
-          + ", ".join(f"{t:.2f} s with {n} thread(s)" for n, t in refs.items()) + f"; using {ref:.2f} s")
-    print(f"interact core optimisation, piano prompt ({args.config}): {core:7.2f} s   "
-          f"stages: " + ", ".join(f"{s['stage']} {s['seconds']:.2f}s" for s in result.stages))
-    print(f"ratio core/reference: {core / ref:.2f}  (goal <= 0.50, aim 0.25)")
+          + ", ".join(f"{first[n][0]:.2f} s with {n} thread(s)" for n in first)
+          + f"; rounds at {n_best}: " + ", ".join(f"{w:.2f}" for w, _ in refs) + f" s; best {ref:.2f} s")
+    print(f"interact core optimisation, piano prompt ({args.config}): "
+          + ", ".join(f"{w:.2f}" for w, _ in cores) + f" s; best {core:.2f} s   stages of the last: "
+          + ", ".join(f"{s['stage']} {s['seconds']:.2f}s" for s in result.stages))
+    print(f"ratio core/reference: {core / ref:.2f} best against best; per round {per_round[0]:.2f}-{per_round[-1]:.2f}"
+          f"  (goal <= 0.25)")
+    if cpu and n_best == 1:
+        cref, ccore = min(c for _, c in refs), min(c for _, c in cores)
+        print(f"processor time: reference {cref:.2f} s, the whole optimise call {ccore:.2f} s, ratio {ccore / cref:.2f}")
     print(f"result: checks {best['checks_passed']}/{best['checks_total']}, non-collision {best['non_collision']:.3f}, "
           f"contact accuracy {best['requested_contact_accuracy']:.2f}")
     if not args.no_cli:
         with tempfile.TemporaryDirectory() as tmp:
             t0 = time.perf_counter()
             subprocess.run([str(ROOT / ".venv/bin/interact"), "optimise", "--text", PROMPT, "--scene", "piano_room",
-                            "--out", f"{tmp}/out", "--config", args.config, "--quiet"], check=True,
-                           stdout=subprocess.DEVNULL)
+                            "--out", f"{tmp}/out", "--config", args.config, "--device", args.device, "--quiet"],
+                           check=True, stdout=subprocess.DEVNULL)
             print(f"CLI wall time (interact optimise, all outputs incl. preview.png): {time.perf_counter() - t0:.2f} s")
 
 
