@@ -89,6 +89,15 @@ class _Samples:
 
         self.a = [torch.as_tensor(sample(p, PART_SAMPLE)) for p, _ in self.pairs]
         self.b = [torch.as_tensor(sample(s, SURFACE_SAMPLE)) for _, s in self.pairs]
+        # the same as (pairs, n) rows, a short sample repeating its last vertex (the closest distance
+        # is the same), so that one batched distance serves every pair
+        self.rows_a, self.rows_b = _rows(self.a), _rows(self.b)
+
+
+def _rows(samples: list) -> torch.Tensor:
+    n = max((len(ids) for ids in samples), default=0)
+    return torch.stack([torch.cat([ids, ids[-1:].expand(n - len(ids))]) for ids in samples]) if samples else \
+        torch.zeros(0, 0, dtype=torch.long)
 
 
 def gaps(model, vertices: torch.Tensor, pairs=CANDIDATES) -> torch.Tensor:
@@ -100,11 +109,11 @@ def gaps(model, vertices: torch.Tensor, pairs=CANDIDATES) -> torch.Tensor:
     smp = cache[key]
     V = torch.as_tensor(vertices).float()
     V = V[None] if V.dim() == 2 else V
-    out = torch.empty(V.shape[0], len(key), device=V.device)
+    B, P = V.shape[0], len(key)
     with torch.no_grad():
-        for k in range(len(key)):
-            out[:, k] = torch.cdist(V[:, smp.a[k]], V[:, smp.b[k]]).flatten(1).min(1).values
-    return out
+        a = V[:, smp.rows_a.to(V.device)].flatten(0, 1)             # (B * P, ~PART_SAMPLE, 3)
+        b = V[:, smp.rows_b.to(V.device)].flatten(0, 1)             # (B * P, ~SURFACE_SAMPLE, 3)
+        return torch.cdist(a, b).amin((1, 2)).view(B, P)
 
 
 def detect(model, vertices: torch.Tensor, pairs=CANDIDATES, tol: float = TOUCH_TOL) -> list[list[tuple[str, str]]]:
