@@ -54,7 +54,7 @@ class OptimConfig:
     alignment_copies: int = 2           # noisy copies the pose encoder's score is averaged over
     physics: bool = False               # re-rank the final candidates by a MuJoCo stability check (interact.physics)
     stages: list[Stage] = field(default_factory=lambda: [
-        Stage("place", 40, 0.04, vertices=600),
+        Stage("place", 40, 0.04, vertices=600, keep=10),
         Stage("pose", 60, 0.02, vertices=1500, keep=6, hands="fingertips"),
         Stage("refine", 30, 0.01, vertices=4000, hands=True, anneal=0.3),
     ])
