@@ -18,6 +18,7 @@ import torch.nn.functional as F
 
 from interact.scene.sdf import VoxelGrid
 
+
 class SDFGrid:
     """Callable: points (..., 3) world metres -> signed distance (...), negative inside.
 
