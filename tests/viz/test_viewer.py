@@ -83,10 +83,10 @@ def result(tmp_path_factory) -> Path:
     """A small optimisation result made by the real CLI, once for the module."""
     out = tmp_path_factory.mktemp("viewer") / "bench"
     # hands on the seat: contacts the first view sees (a seated body's own contacts, buttocks and
-    # soles, face away from a front three-quarter camera)
+    # soles, face away from a front three-quarter camera); seed 2: a result whose hands and buttocks both touch
     subprocess.run([sys.executable, "-m", "interact", "optimise", "--text", "sitting on the bench with both hands on the seat",
                     "--scene", "bench",
-                    "--out", str(out), "--config", "fast", "--candidates", "4", "--no-picture", "--quiet"],
+                    "--out", str(out), "--config", "fast", "--candidates", "4", "--seed", "2", "--no-picture", "--quiet"],
                    check=True, timeout=300, capture_output=True)
     return out
 
