@@ -218,10 +218,10 @@ def surface_gap(vertices, a_ids, b_ids, chunk: int = 512) -> torch.Tensor:
     V = torch.as_tensor(vertices)
     one = V.dim() == 2
     V = V[None] if one else V
-    a = V[:, torch.as_tensor(a_ids)]
+    a = V[:, torch.as_tensor(a_ids, device=V.device)]
     best = None
     for k in range(0, len(b_ids), chunk):
-        d = torch.cdist(a, V[:, torch.as_tensor(b_ids[k:k + chunk])]).flatten(1).amin(1)
+        d = torch.cdist(a, V[:, torch.as_tensor(b_ids[k:k + chunk], device=V.device)]).flatten(1).amin(1)
         best = d if best is None else torch.minimum(best, d)
     return best[0] if one else best
 

@@ -21,7 +21,7 @@ def verify_candidates(problem, verts: torch.Tensor, joints: torch.Tensor, terms:
         pieces, option_of = {}, {}
         for t in problem.targets:   # one target per side; a side in pieces where every piece must touch
             key = (t.relation.body_part, t.relation.object_part, t.relation.kind)
-            pieces.setdefault(key, []).extend(t.grid(verts[:, torch.as_tensor(ids)]).cpu().numpy()
+            pieces.setdefault(key, []).extend(t.grid(verts[:, torch.as_tensor(ids, device=verts.device)]).cpu().numpy()
                                               for ids in (t.groups or [t.vertex_ids]))
             if t.alternative is not None:
                 option_of[key] = t.alternative
