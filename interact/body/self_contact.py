@@ -215,7 +215,7 @@ def surface_gap(vertices, a_ids, b_ids, chunk: int = 512) -> torch.Tensor:
     `a_ids` to the vertices `b_ids` of each body in `vertices` (B, V, 3), every vertex of one against
     every vertex of the other (`b_ids` in chunks); () for one body (V, 3). The self-contact measure
     that verification, suite checks and captions read (a hand on the forehead: 0.01 m)."""
-    V = torch.as_tensor(vertices)
+    V = vertices if torch.is_tensor(vertices) else torch.as_tensor(vertices)
     one = V.dim() == 2
     V = V[None] if one else V
     a = V[:, torch.as_tensor(a_ids, device=V.device)]

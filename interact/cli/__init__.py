@@ -39,10 +39,20 @@ def build_parser() -> argparse.ArgumentParser:
                 continue
             raise
         module.register(sub)
-    for command in set(sub.choices.values()):   # each command knows its options by argument name
-        command.set_defaults(_options={a.dest: max(a.option_strings, key=len) for a in command._actions
-                                       if a.option_strings and a.dest != "help"})
+    for command in set(sub.choices.values()):
+        _know_options(command, {})
     return parser
+
+
+def _know_options(command: argparse.ArgumentParser, outer: dict) -> None:
+    """Each command (and each sub-command, `scene info`) knows its options by argument name."""
+    options = outer | {a.dest: max(a.option_strings, key=len) for a in command._actions
+                       if a.option_strings and a.dest != "help"}
+    command.set_defaults(_options=options)
+    for action in command._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            for inner in set(action.choices.values()):
+                _know_options(inner, options)
 
 
 def main(argv: list[str] | None = None) -> int:
