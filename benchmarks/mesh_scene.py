@@ -1,4 +1,4 @@
-"""Big-mesh benchmark (issue 13): a room of 250k+ faces given as one mesh file loads, builds its
+"""Big-mesh benchmark: a room of 250k+ faces given as one mesh file loads, builds its
 SDF once (then reads it from the cache, keyed by content) and optimises a prompt; the ratio is
 against the same optimisation on a built-in scene in the same run (goal: at most 2x).
 

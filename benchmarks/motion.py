@@ -1,4 +1,4 @@
-"""Motion speed (issue 16): a 5 s, 150-frame motion with the default preset, against one
+"""Motion speed: a 5 s, 150-frame motion with the default preset, against one
 `optimise` call of its key state measured in the same run (the reference).
 
     .venv/bin/python benchmarks/motion.py [--prompt TEXT] [--scene NAME] [--seconds 5]

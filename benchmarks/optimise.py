@@ -6,7 +6,7 @@ same run (200 Adam iterations of smplx's SMPL at batch 32 on a toy loss), plus t
 Reference and core alternate for `--rounds` rounds, so load from other processes hits both; the
 ratio is printed best against best and per round (the spread). On the CPU the time each used of
 the processor (`time.process_time`, both at one thread) is printed too: on a shared machine it
-moves far less than the wall time. On a GPU both run there. The goal (issue 24): core <= 0.25x
+moves far less than the wall time. On a GPU both run there. The goal: core <= 0.25x
 the reference on a 2-core CPU; the whole CLI call under 5 s.
 """
 

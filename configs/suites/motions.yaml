@@ -1,10 +1,10 @@
-# The motion suite (issue 16): the seed's motion prompts, paraphrases and built-in scene motions,
+# The motion suite: the seed's motion prompts, paraphrases and built-in scene motions,
 # made by `interact animate`; checks (interact/motion/checks.py) look only at the frames.
-# Tags: `seed` (the project's seed prompts), `scene` (built-in scene motions named in issue 16),
+# Tags: `seed` (the project's seed prompts), `scene` (built-in scene motions),
 # `paraphrase` (another wording of a prompt above).
 name: motions
 kind: motion
-description: text-to-motion prompts over the built-in scenes (issue 16)
+description: text-to-motion prompts over the built-in scenes
 defaults: {body: default, config: default, seed: 0, samples: 1}
 prompts:
   - scene: empty_room

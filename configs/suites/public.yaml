@@ -1,9 +1,9 @@
-# The public prompt suite (issue 6): prompts over the built-in scenes, each with geometric checks
+# The public prompt suite: prompts over the built-in scenes, each with geometric checks
 # the result must satisfy. Checks never look at a score; their vocabulary is in README.md here.
-# Tags: `issue` (named in issue 6), `composition` (several clauses), `paraphrase` (another wording
+# Tags: `issue` (the prompts the suite began with), `composition` (several clauses), `paraphrase` (another wording
 # of a prompt above).
 name: public
-description: public prompt suite over the built-in scenes (issue 6)
+description: public prompt suite over the built-in scenes
 defaults: {body: default, config: default, seed: 0, samples: 1}
 prompts:
   # ---------------------------------------------------------------- piano_room

@@ -97,7 +97,7 @@ def test_an_action_explains_its_words():
 
 
 def test_the_subject_of_a_verb_matters():
-    """The hands rest; the body stands (issue 14's modifier bug)."""
+    """The hands rest; the body stands (a modifier on the hands must not move the body off its feet)."""
     intent = parse("standing at the table with both hands resting on its top", "living_room")
     assert intent.posture == "standing"
     assert {(r.body_part, r.object_part) for r in intent.relations} >= {("hands", "table.top"), ("soles", "floor.surface")}
