@@ -36,6 +36,7 @@ import math
 import numpy as np
 
 from interact import tolerances
+from interact.body.facing import across
 from interact.checks import MOTION as SPECS
 from interact.checks import validate_checks
 from interact.errors import InteractError
@@ -124,9 +125,9 @@ def _rises(c, m):
 
 
 def _frame_axes(joints: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The body's horizontal forward and left directions on one frame (unit, (2,) each)."""
-    left = (joints[J["left_hip"]] - joints[J["right_hip"]]) + (joints[J["left_shoulder"]] - joints[J["right_shoulder"]])
-    left = left[:2] / max(np.linalg.norm(left[:2]), 1e-9)
+    """The body's horizontal forward and left directions on one frame (unit, (2,) each; `body.facing`)."""
+    left = across(joints, J)[:2]
+    left = left / max(np.linalg.norm(left), 1e-9)
     return np.array([left[1], -left[0]]), left
 
 
