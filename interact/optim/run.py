@@ -149,9 +149,9 @@ def optimise(text: str, scene, body=None, config: OptimConfig | str | None = Non
     t0 = time.perf_counter()
     intent = parse(text, scene)
     timings["parse"] = time.perf_counter() - t0
-    missing = [w for w in intent.warnings if "has no such object" in w]
-    if not intent.relations and not intent.pose_phrases and intent.posture is None and missing:
-        raise InteractError(f"nothing in scene {scene.name} can satisfy {text!r}: {missing[0]}")
+    if not intent.relations and not intent.pose_phrases and intent.posture is None and intent.missing:
+        raise InteractError(f"nothing in scene {scene.name} can satisfy {text!r}: it names "
+                            f"{intent.missing[0]['named']!r}, which scene {scene.name} lacks")
     if not intent.relations and not intent.pose_phrases and intent.posture is None:
         raise InteractError(f"nothing in {text!r} could be turned into a pose or a contact in scene "
                             f"{scene.name}; name an action or an object part (interact scenes lists them)")
@@ -164,7 +164,7 @@ def optimise(text: str, scene, body=None, config: OptimConfig | str | None = Non
         for r in rows:
             r["text_score"] = float(scores[r["candidate"]])
     unmet = [{"named": m["named"], "clause": m["clause"], "holds": False,
-              "reason": m.get("reason") or f"scene {scene.name} has no {m['named']}"} for m in intent.missing]
+              "reason": m["reason"]} for m in intent.missing]
     for r in rows:   # what the prompt names and the scene lacks stays a failed check
         r["unmet"] = unmet
         r["checks_total"] += len(unmet)

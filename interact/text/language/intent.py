@@ -48,7 +48,7 @@ class Intent:
     posecodes: list[dict] = field(default_factory=list)     # {id, clause}: asked by a rule ("held wide")
     pose_score: object = field(default=None, repr=False, compare=False)   # the pose phrases' TextScore
     clauses: list[dict] = field(default_factory=list)       # {clause, read_as}: how each clause was read
-    missing: list[dict] = field(default_factory=list)       # {named, clause}: an object the scene lacks
+    missing: list[dict] = field(default_factory=list)       # {named, clause, reason}: an object the scene lacks
 
     def to_dict(self) -> dict:
         d = asdict(self)

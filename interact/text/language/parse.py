@@ -180,7 +180,8 @@ def _warn_missing(p: Matcher, st: _State, c: _Clause) -> bool:
         st.intent.warnings.append(f"the prompt names '{m.target}' ('{c.text}') but {p.scene_name} has no "
                                   f"such object (it has: {have}); that clause makes no contact")
         if all(x["named"] != m.target for x in st.intent.missing):
-            st.intent.missing.append({"named": m.target, "clause": c.text})
+            st.intent.missing.append({"named": m.target, "clause": c.text,
+                                      "reason": f"{p.scene_name} has no {m.target} (it has: {have})"})
     return False
 
 
@@ -609,7 +610,8 @@ def _phrase(m: Mention) -> str:
 
 def _note_unfound_support(p: Matcher, st: _State, c: _Clause) -> None:
     """ "on the kitchen counter" where nothing in the scene is called a counter (a mesh whose top
-    was not found): the named support is missing, whatever else the clause matched."""
+    was not found): the named support is missing, whatever else the clause matched (an object the
+    clause names and the scene lacks is recorded, with its warning, by `_warn_missing`)."""
     from interact.scene.discover import SUPPORT_WORDS
 
     for word in SUPPORT_WORDS:
@@ -617,7 +619,7 @@ def _note_unfound_support(p: Matcher, st: _State, c: _Clause) -> None:
         at = [i for i in range(len(c.tokens) - n + 1) if tuple(c.tokens[i:i + n]) == word]
         if at and preposition(c.tokens, at[0]) == "contact" and not set(word) & p.s.scene_words:
             named = " ".join(word)
-            if all(m["named"] != named for m in st.intent.missing):
+            if all(m["named"] != named for m in st.intent.missing) and all(m.target != named for m in c.missing):
                 have = ", ".join(sorted(p.s.objects)) or "nothing"
                 st.intent.missing.append({"named": named, "clause": c.text,
                                           "reason": f"no {named} found in {p.scene_name} (it has: {have})"})
