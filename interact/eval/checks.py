@@ -26,7 +26,7 @@ from interact.checks import angle_points, listed
 from interact.errors import InteractError
 
 # ---------------------------------------------------------------------------------------------
-# helpers
+# shared pieces of the checks
 
 class _Ctx:
     """Lazily computed quantities shared by a result's checks."""

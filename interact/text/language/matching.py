@@ -98,7 +98,7 @@ class Matcher:
             out.append((text, tokens, mentions))
         return out
 
-    # -- matching helpers -----------------------------------------------------------------------
+    # -- matching functions -----------------------------------------------------------------------
     def match_affordance(self, emb, objects: set[str], posture: str | None = None,
                          facing: str | None = None, exclude: frozenset = frozenset()) -> tuple[float, int, float]:
         """(best affordance similarity, index, best non-contact similarity), restricted to

@@ -89,7 +89,7 @@ class Features:
         self.scale = (leg / 2 / 0.78).detach()
         self._cache: dict = {}
 
-    # --- small helpers ---------------------------------------------------------------------
+    # --- small functions ---------------------------------------------------------------------
     def p(self, joint: int | str) -> torch.Tensor:
         return self.j[:, JOINT[joint] if isinstance(joint, str) else joint]
 
