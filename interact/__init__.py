@@ -12,6 +12,10 @@ BUILTIN = Path(__file__).resolve().parent / "builtin"
 SCENES_DIR = BUILTIN / "scenes"
 CONFIG_DIR = BUILTIN / "configs"
 
+from interact import open3d_import  # noqa: E402
+
+open3d_import.install()
+
 
 def lazy_exports(package: str, exports: dict[str, str]):
     """A package's `__getattr__` (PEP 562) that imports an exported name's module on first use, so

@@ -12,7 +12,7 @@ import interact
 
 ROOT = Path(interact.__file__).resolve().parent
 # lowest first; a part may import the parts before it, never one after it
-LAYERS = ["errors", "tolerances", "io", "body", "scene", "text", "measure", "checks", "result", "optim", "physics",
+LAYERS = ["open3d_import", "errors", "tolerances", "io", "body", "scene", "text", "measure", "checks", "result", "optim", "physics",
           "motion", "eval", "viz", "cli"]
 TEXT_LAYERS = ["encoder", "words", "pose", "language"]   # inside `text`: encoder, word lists, pose meaning, language
 TOP = {"__init__", "__main__"}   # the package's own entry points
