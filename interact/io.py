@@ -144,36 +144,39 @@ def read_yaml(path: str | Path, what: str = ""):
 
     path = Path(path)
     label = f"{what} {path}" if what else str(path)
+    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)   # libyaml's parser where installed
     try:
-        node = yaml.compose(path.read_text(), Loader=yaml.SafeLoader)
+        node = yaml.compose(path.read_text(), Loader=loader)
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None) or getattr(exc, "context_mark", None)
         line = f" line {mark.line + 1}" if mark is not None else ""
         problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
         raise InteractError(f"{label}{line}: malformed YAML ({problem}); fix the syntax there") from None
-    return None if node is None else _yaml_value(node)
+    if node is None:
+        return None
+    constructor = yaml.SafeLoader("")
+    try:
+        return _yaml_value(node, constructor)
+    finally:
+        constructor.dispose()
 
 
-def _yaml_value(node):
+def _yaml_value(node, constructor):
     import yaml
 
     if isinstance(node, yaml.MappingNode):
         out = LDict()
         out.line = node.start_mark.line + 1
         for k, v in node.value:
-            key = _yaml_value(k)
-            out[key] = _yaml_value(v)
+            key = _yaml_value(k, constructor)
+            out[key] = _yaml_value(v, constructor)
             out.key_lines[key] = k.start_mark.line + 1
         return out
     if isinstance(node, yaml.SequenceNode):
-        out = LList(_yaml_value(v) for v in node.value)
+        out = LList(_yaml_value(v, constructor) for v in node.value)
         out.line = node.start_mark.line + 1
         return out
-    loader = yaml.SafeLoader("")
-    try:
-        return loader.construct_object(node, deep=True)
-    finally:
-        loader.dispose()
+    return constructor.construct_object(node, deep=True)
 
 
 def jsonable(x):
