@@ -213,16 +213,22 @@ def surface(model, name: str) -> np.ndarray:
 def surface_gap(vertices, a_ids, b_ids, chunk: int = 512) -> torch.Tensor:
     """The distance between two surfaces of posed bodies: (B,) the closest approach of the vertices
     `a_ids` to the vertices `b_ids` of each body in `vertices` (B, V, 3), every vertex of one against
-    every vertex of the other (`b_ids` in chunks); () for one body (V, 3). The self-contact measure
-    that verification, suite checks and captions read (a hand on the forehead: 0.01 m)."""
+    every vertex of the other (`b_ids` in chunks); () for one body (V, 3). Several pairs at once:
+    `a_ids` (P, n) and `b_ids` (P, m), a pair a row (a short surface repeating one of its vertices),
+    give (B, P). The self-contact measure that verification, suite checks and captions read (a hand
+    on the forehead: 0.01 m)."""
     V = vertices if torch.is_tensor(vertices) else torch.as_tensor(vertices)
     one = V.dim() == 2
     V = V[None] if one else V
-    a = V[:, torch.as_tensor(a_ids, device=V.device)]
+    a_ids, b_ids = torch.as_tensor(a_ids, device=V.device), torch.as_tensor(b_ids, device=V.device)
+    pairs = a_ids.dim() == 2
+    a_ids, b_ids = (a_ids, b_ids) if pairs else (a_ids[None], b_ids[None])
+    a = V[:, a_ids].flatten(0, 1)                                     # (B * P, n, 3)
     best = None
-    for k in range(0, len(b_ids), chunk):
-        d = torch.cdist(a, V[:, torch.as_tensor(b_ids[k:k + chunk], device=V.device)]).flatten(1).amin(1)
+    for k in range(0, b_ids.shape[1], chunk):
+        d = torch.cdist(a, V[:, b_ids[:, k:k + chunk]].flatten(0, 1)).flatten(1).amin(1)
         best = d if best is None else torch.minimum(best, d)
+    best = best.view(V.shape[0], -1) if pairs else best
     return best[0] if one else best
 
 

@@ -118,6 +118,29 @@ def test_surface_gap_is_the_closest_approach_of_two_surfaces(body):
     assert touching(v[0].numpy(), hand, thigh, within=one - 1e-4)[0].size == 0
 
 
+def test_surface_gap_of_several_pairs_is_each_pairs_gap(body):
+    """Pairs as rows (a short surface padded by repeating a vertex): (B, P), each entry the gap of
+    that pair alone."""
+    from interact.body.self_contact import surface, surface_gap
+
+    with torch.no_grad():
+        v = body(body_pose=torch.stack([seed_pose("sitting"), seed_pose("standing")])).vertices
+    pairs = [("left_hand", "left_thigh"), ("right_hand", "chin"), ("left_foot", "right_knee")]
+    a = [surface(body, p)[:30] for p, _ in pairs]
+    b = [surface(body, s)[:50] for _, s in pairs]
+    rows_a, rows_b = _padded(a), _padded(b)
+    got = surface_gap(v, rows_a, rows_b, chunk=16)
+    assert got.shape == (2, 3)
+    for k in range(3):
+        assert torch.allclose(got[:, k], surface_gap(v, a[k], b[k]), atol=1e-6)
+    assert surface_gap(v[1], rows_a, rows_b).shape == (3,)
+
+
+def _padded(samples):
+    n = max(len(ids) for ids in samples)
+    return np.stack([np.concatenate([ids, np.repeat(ids[-1:], n - len(ids))]) for ids in samples])
+
+
 def test_facing_is_left_cross_up():
     """A body whose left is +X and whose trunk is +Z faces -Y (SMPL: left +X, up +Y, forward +Z)."""
     from interact.body.facing import across, forward, torso_axes

@@ -17,6 +17,7 @@ import torch
 
 from interact import tolerances as tol
 from interact.body.parts_vocab import OTHER, SIDES
+from interact.body.self_contact import surface, surface_gap
 from interact.text.pose.actions import load
 
 PART_SAMPLE, SURFACE_SAMPLE = 60, 160
@@ -75,7 +76,6 @@ class _Samples:
     """Even vertex samples of every candidate's two surfaces, cached per model."""
 
     def __init__(self, model, pairs):
-        from interact.body.self_contact import surface
         from interact.body.subset import even_subset
 
         v = model.v_template.cpu().numpy()
@@ -91,7 +91,7 @@ class _Samples:
         self.a = [torch.as_tensor(sample(p, PART_SAMPLE)) for p, _ in self.pairs]
         self.b = [torch.as_tensor(sample(s, SURFACE_SAMPLE)) for _, s in self.pairs]
         # the same as (pairs, n) rows, a short sample repeating its last vertex (the closest distance
-        # is the same), so that one batched distance serves every pair
+        # is the same), so that one `surface_gap` serves every pair
         self.rows_a, self.rows_b = _rows(self.a), _rows(self.b)
 
 
@@ -109,12 +109,8 @@ def gaps(model, vertices: torch.Tensor, pairs=CANDIDATES) -> torch.Tensor:
         cache[key] = _Samples(model, key)
     smp = cache[key]
     V = torch.as_tensor(vertices).float()
-    V = V[None] if V.dim() == 2 else V
-    B, P = V.shape[0], len(key)
     with torch.no_grad():
-        a = V[:, smp.rows_a.to(V.device)].flatten(0, 1)             # (B * P, ~PART_SAMPLE, 3)
-        b = V[:, smp.rows_b.to(V.device)].flatten(0, 1)             # (B * P, ~SURFACE_SAMPLE, 3)
-        return torch.cdist(a, b).amin((1, 2)).view(B, P)
+        return surface_gap(V[None] if V.dim() == 2 else V, smp.rows_a, smp.rows_b)
 
 
 def detect(model, vertices: torch.Tensor, pairs=CANDIDATES, within: float = tol.TOUCH_SAMPLES) -> list[list[tuple[str, str]]]:
