@@ -139,6 +139,10 @@ def test_a_support_the_scene_lacks_is_reported_missing(tmp_path):
     s = load(tmp_path, "cabinet", box([0, 0, 0], [0.6, 1.2, 1.6]))
     intent = parse("sitting on the kitchen counter", s)
     assert len(intent.missing) == 1 and intent.missing[0]["named"].endswith("counter"), intent.missing
+    # an object named twice whose top is not found is one missing object
+    intent = parse("sitting on the cabinet, lying on the cabinet", s)
+    assert [m["named"] for m in intent.missing] == ["cabinet"], intent.missing
+    assert sum("has no surface found" in w for w in intent.warnings) == 2, intent.warnings
 
 
 def test_scalar_floor_in_a_spec_and_legend_rows(tmp_path):

@@ -258,6 +258,17 @@ def test_missing_object_warns(prompt, word, where):
     assert not intent.relations and intent.unknown == [prompt]
 
 
+def test_a_missing_object_is_recorded_once_and_each_clause_naming_it_warns():
+    intent = parse("lying on the sofa with the head on the sofa", scene("bench"))
+    assert [(m["named"], m["clause"]) for m in intent.missing] == [("sofa", "lying on the sofa")]
+    assert sum("names 'sofa'" in w for w in intent.warnings) == 2, intent.warnings
+    intent = parse("standing on the counter, then sitting on the counter", scene("bench"))
+    assert [m["named"] for m in intent.missing] == ["counter"]
+    assert sum("no counter found" in w for w in intent.warnings) == 2, intent.warnings
+    intent = parse("sitting on the chair next to the chair", scene("bench"))
+    assert len(intent.missing) == 1 and sum("names 'chair'" in w for w in intent.warnings) == 1, intent.warnings
+
+
 def test_unrelated_and_negated_are_not_relations():
     s = scene("piano_room")
     for prompt in ("looking at the piano", "the weather is nice today", "not touching the piano"):

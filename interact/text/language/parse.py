@@ -174,14 +174,12 @@ def _self_contact(p: Matcher, st: _State, c: _Clause) -> bool:
 
 
 def _warn_missing(p: Matcher, st: _State, c: _Clause) -> bool:
-    """A clause naming an object the scene lacks gets a warning (and is read on)."""
+    """A clause naming an object the scene lacks: the object is missing (and the clause is read on)."""
+    have = _have(p)
     for m in c.missing:
-        have = ", ".join(sorted(p.s.objects)) or "nothing"
-        st.intent.warnings.append(f"the prompt names '{m.target}' ('{c.text}') but {p.scene_name} has no "
-                                  f"such object (it has: {have}); that clause makes no contact")
-        if all(x["named"] != m.target for x in st.intent.missing):
-            st.intent.missing.append({"named": m.target, "clause": c.text,
-                                      "reason": f"{p.scene_name} has no {m.target} (it has: {have})"})
+        _note_missing(st.intent, m.target, c.text, f"{p.scene_name} has no {m.target} (it has: {have})",
+                      f"the prompt names '{m.target}' ('{c.text}') but {p.scene_name} has no such object "
+                      f"(it has: {have}); that clause makes no contact")
     return False
 
 
@@ -608,10 +606,23 @@ def _phrase(m: Mention) -> str:
     return side + m.text
 
 
+def _note_missing(intent: Intent, named: str, clause: str, reason: str, warning: str) -> None:
+    """The prompt names `named`, which the scene lacks or cannot give: recorded once in
+    `intent.missing`, with the first clause naming it and why; each clause naming it warns once."""
+    if all(m["named"] != named for m in intent.missing):
+        intent.missing.append({"named": named, "clause": clause, "reason": reason})
+    if warning not in intent.warnings:
+        intent.warnings.append(warning)
+
+
+def _have(p: Matcher) -> str:
+    return ", ".join(sorted(p.s.objects)) or "nothing"
+
+
 def _note_unfound_support(p: Matcher, st: _State, c: _Clause) -> None:
     """ "on the kitchen counter" where nothing in the scene is called a counter (a mesh whose top
-    was not found): the named support is missing, whatever else the clause matched (an object the
-    clause names and the scene lacks is recorded, with its warning, by `_warn_missing`)."""
+    was not found): the named support is missing, whatever else the clause matched (a word the
+    clause names as an object the scene lacks is `_warn_missing`'s)."""
     from interact.scene.discover import SUPPORT_WORDS
 
     for word in SUPPORT_WORDS:
@@ -619,11 +630,9 @@ def _note_unfound_support(p: Matcher, st: _State, c: _Clause) -> None:
         at = [i for i in range(len(c.tokens) - n + 1) if tuple(c.tokens[i:i + n]) == word]
         if at and preposition(c.tokens, at[0]) == "contact" and not set(word) & p.s.scene_words:
             named = " ".join(word)
-            if all(m["named"] != named for m in st.intent.missing) and all(m.target != named for m in c.missing):
-                have = ", ".join(sorted(p.s.objects)) or "nothing"
-                st.intent.missing.append({"named": named, "clause": c.text,
-                                          "reason": f"no {named} found in {p.scene_name} (it has: {have})"})
-                st.intent.warnings.append(f"'{c.text}': no {named} found in {p.scene_name}")
+            if all(m.target != named for m in c.missing):
+                _note_missing(st.intent, named, c.text, f"no {named} found in {p.scene_name} (it has: {_have(p)})",
+                              f"'{c.text}': no {named} found in {p.scene_name}")
             return
 
 
@@ -637,11 +646,9 @@ def _note_dropped(intent: Intent, named: list) -> None:
         return
     for c, objects in named:
         if c.posture in ("sitting", "lying") and c.p_score >= T.T_POSTURE and not objects & used:
-            what = c.objs[0].text
-            intent.missing.append({"named": what, "clause": c.text,
-                                   "reason": f"{', '.join(sorted(objects))} has no surface found to be {c.posture} "
-                                             f"on; the body is {c.posture} on the floor"})
-            intent.warnings.append(f"'{c.text}': {intent.missing[-1]['reason']}")
+            reason = (f"{', '.join(sorted(objects))} has no surface found to be {c.posture} on; the body is "
+                      f"{c.posture} on the floor")
+            _note_missing(intent, c.objs[0].text, c.text, reason, f"'{c.text}': {reason}")
 
 
 def parse(prompt: str, scene=None, encoder=None) -> Intent:
