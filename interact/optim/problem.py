@@ -69,7 +69,6 @@ class TouchTarget:
         return f"{self.contact.body_part} {'off' if self.contact.apart else 'on'} {self.contact.surface}"
 
 
-HEAD_SURFACES = ("head", "face", "neck", "forehead", "eyes", "mouth", "chin", "crown", "left_ear", "right_ear")
 TOUCH_SAMPLE = 40   # vertices of each side of a self-contact the optimiser compares
 
 
@@ -85,24 +84,10 @@ class Problem:
         self.targets: list[ContactTarget] = []
         parts = body.parts
         self.touches = self._touches(intent, body)
-        phrases = list(intent.pose_phrases)
-        if intent.posture == "walking" and not phrases:   # "walking on the bridge": the stride is the
-            phrases = ["walking"]                          # posture's only mark, and no contact gives it
-        rules = [(p["id"], p["clause"]) for p in getattr(intent, "posecodes", [])]
-        if any(t.contact.surface in HEAD_SURFACES and not t.contact.apart for t in self.touches):
-            rules.append(("head_upright", "(a hand goes to the head, the head stays up)"))
-        self.text = None
+        self.text = intent.pose_score   # the parser's, rules included; None when nothing is asked of the pose
         self.align = None
-        if phrases or rules:
-            from interact.text.pose.score import TextScore
-
-            actions = {a["action"] for a in getattr(intent, "actions", [])}
-            parsed = getattr(intent, "pose_score", None)
-            if parsed is not None and parsed.phrases == tuple(phrases) and parsed.allowed == actions:
-                self.text = parsed.with_rules(rules)       # the parser's matches, not made again
-            else:
-                self.text = TextScore.from_phrases(phrases, extra=rules, allowed=actions)
-            phrases = phrases or [c for _, c in rules]
+        if self.text is not None:
+            phrases = list(self.text.phrases) or [c for _, c in self.text.rules]
             # secondary term: the wordless pose encoder (OOHMG-style), smoothed over noisy copies
             from interact.text.pose.alignment import AlignmentModel
             from interact.text.encoder import encode

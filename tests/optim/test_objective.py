@@ -186,12 +186,12 @@ def test_a_seated_pelvis_lies_over_its_seat():
 
 
 def test_the_pose_score_is_the_parsers_not_built_again(piano):
-    """The parser matched the pose phrases once; the problem adds its rules to those matches and
-    selects what matching them again would."""
+    """The parser matched the pose phrases once and made the score, rules included; the problem
+    holds that score, which selects what matching the phrases again would."""
     from interact.text.pose.score import TextScore
 
     intent = piano.intent
-    assert piano.text.matched is intent.pose_score.matched
+    assert piano.text is intent.pose_score
     rules = [(p["id"], p["clause"]) for p in intent.posecodes]
     again = TextScore.from_phrases(intent.pose_phrases, extra=rules, allowed={a["action"] for a in intent.actions})
     assert [(s.ids, s.negated, s.similarity) for s in piano.text.posecodes] == \

@@ -269,6 +269,17 @@ def test_a_missing_object_is_recorded_once_and_each_clause_naming_it_warns():
     assert len(intent.missing) == 1 and sum("names 'chair'" in w for w in intent.warnings) == 1, intent.warnings
 
 
+def test_the_pose_score_is_the_optimisers_rules_included():
+    """A walk the words say no more of scores as "walking", a hand on the head keeps the head up,
+    "held wide" sets the hands apart; a prompt that asks nothing of the pose has no score."""
+    assert parse("walking on a bridge", scene("bridge")).pose_score.phrases == ("walking",)
+    ts = parse("standing with the right hand on the head", scene("empty_room")).pose_score
+    assert {"right_hand_on_head", "head_upright"} <= {s.id for s in ts.posecodes}
+    ts = parse("rowing the canoe with both hands on the paddle held wide", scene("boat")).pose_score
+    assert [s.id for s in ts.posecodes] == ["hands_wide"]
+    assert parse("sitting on the saddle", scene("bike")).pose_score is None
+
+
 def test_unrelated_and_negated_are_not_relations():
     s = scene("piano_room")
     for prompt in ("looking at the piano", "the weather is nice today", "not touching the piano"):

@@ -106,6 +106,22 @@ def test_unmatched_is_reported():
     assert ts.unmatched == ["reading the quarterly tax report"]
 
 
+def test_allowing_some_actions_selects_what_matching_with_only_those_would():
+    """The parser matches the phrases once and keeps the actions it accepts: the score it then
+    holds is the one the phrases would give with only those actions."""
+    phrases = ["waving with the right hand", "talking on the phone", "squatting"]
+    ts = TextScore.from_phrases(phrases)
+    assert [a.action for a in ts.actions] == ["waving", "phone_call"]
+    for allowed in (set(), {"waving"}):
+        got, again = ts.allowing(allowed), TextScore.from_phrases(phrases, allowed=allowed)
+        assert got.allowed == again.allowed == frozenset(allowed)
+        assert [(s.ids, s.negated, s.similarity) for s in got.posecodes] == \
+            [(s.ids, s.negated, s.similarity) for s in again.posecodes]
+        assert got.unmatched == again.unmatched == ["talking on the phone"]
+        assert [a.action for a in got.actions] == sorted(allowed)
+    assert ts.allowing(None).posecodes == ts.posecodes
+
+
 def test_loss_score_check(canon):
     ts = TextScore.from_phrases(["kneeling on the left knee", "arms hanging down"])
     J = torch.cat([canon["kneeling_on_left_knee"], canon["squatting"], canon["t_pose"]])

@@ -47,6 +47,7 @@ from interact.text.pose.actions import load as ACTIONS
 from interact.text.pose.score import TextScore, best_action, nearest_actions
 
 WIDE = frozenset({"wide", "widely", "spread", "apart"})
+HEAD_SURFACES = ("head", "face", "neck", "forehead", "eyes", "mouth", "chin", "crown", "left_ear", "right_ear")
 
 
 @dataclass
@@ -337,27 +338,26 @@ _CLAUSE_STEPS = (_note_props, _action_naming_things, _warn_missing, _self_contac
 # ---------------------------------------------------------------------------------------------
 # after the clauses
 
-def _find_actions(st: _State) -> list:
-    """Library actions the pose phrases name; their postures, and those of whole-body posecodes
-    (a lunge, a bow), are implied (a stated one wins)."""
-    if not st.intent.pose_phrases:
-        return []
+def _find_actions(st: _State) -> TextScore:
+    """The pose phrases matched (once: the score is made from these matches) and the library
+    actions they name; the actions' postures, and those of whole-body posecodes (a lunge, a bow),
+    are implied (a stated one wins)."""
     ts = TextScore.from_phrases(st.intent.pose_phrases)
     st.codes = {i for sel in ts.posecodes if not sel.negated and sel.mode == "all" for i in sel.ids}
     st.implied += [p for p in (ACTIONS()[a.action].body_posture for a in ts.actions) if p]
     st.implied += [posture for sel in ts.posecodes for i in sel.ids for prefix, posture in T.POSECODE_POSTURES
                    if i.startswith(prefix) and not sel.negated]
-    return ts.actions
+    return ts
 
 
-def _accept_actions(st: _State, found: list) -> None:
+def _accept_actions(st: _State, found: TextScore) -> None:
     """Keep the actions that fit the prompt: their posture goes with the chosen one, and a clause
     that names its own self-contact keeps an action only if it moves the same part ("left foot
     on the right thigh" is not "hand on the thigh"). Their touches become self-contacts, unless
     the clause states its own; what is still not understood gets the three nearest actions."""
     intent = st.intent
     explicit = list(intent.self_contacts)
-    for a in found:
+    for a in found.actions:
         posture = ACTIONS()[a.action].body_posture
         if posture and intent.posture and posture != intent.posture \
                 and frozenset((posture, intent.posture)) not in T.COMPATIBLE_POSTURES:
@@ -374,13 +374,25 @@ def _accept_actions(st: _State, found: list) -> None:
             if body_part not in have and not any((x.body_part, x.surface) == (body_part, surface)
                                                  for x in intent.self_contacts):
                 intent.self_contacts.append(SelfContact(body_part, surface, False, a.clause, "action"))
-    allowed = {a["action"] for a in intent.actions}
-    ts = TextScore.from_phrases(intent.pose_phrases, allowed=allowed) if intent.pose_phrases else TextScore()
-    intent.pose_score = ts   # the optimiser scores the pose with it
+    ts = found.allowing({a["action"] for a in intent.actions})
+    intent.pose_score = ts
     for clause in intent.unknown + [u for u in ts.unmatched if u not in intent.unknown]:
         near = [name for name, _ in nearest_actions(clause)]
         intent.suggestions[clause] = near
         intent.warnings.append(f"'{clause}' is not understood; nearest known actions: {', '.join(near)}")
+
+
+def _pose_score(intent: Intent) -> None:
+    """The score the optimiser holds the pose to: the pose phrases' (a walk the words say no more
+    of: "walking"), with the posecodes rules ask for ("held wide"; a hand at the head keeps the
+    head up); None when nothing is asked of the pose."""
+    rules = [(x["id"], x["clause"]) for x in intent.posecodes]
+    if any(c.surface in HEAD_SURFACES and not c.apart for c in intent.self_contacts):
+        rules.append(("head_upright", "(a hand goes to the head, the head stays up)"))
+    score = intent.pose_score
+    if not intent.pose_phrases and intent.posture == "walking":   # the stride is the posture's only mark
+        score = TextScore.from_phrases(["walking"], allowed=set())
+    intent.pose_score = score.with_rules(rules) if score.phrases or rules else None
 
 
 def _held_wide(st: _State, relations: list[Relation]) -> None:
@@ -558,6 +570,7 @@ def _parse(p: Matcher, prompt: str) -> Intent:
         if key not in seen:
             seen.add(key)
             st.intent.relations.append(r)
+    _pose_score(st.intent)
     _note_ambiguous(p, st.intent, prompt)
     for c in st.intent.clauses:   # pose phrases the pose vocabulary does not know
         if c["read_as"] == "pose phrase" and c["clause"] in st.intent.suggestions:

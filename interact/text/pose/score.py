@@ -17,7 +17,7 @@ limb (posecodes of one exclusive group, or postures sharing a limb) keep the str
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import lru_cache
 
 import numpy as np
@@ -250,10 +250,15 @@ class TextScore:
     posecodes: list[SelectedPosecode] = field(default_factory=list)
     unmatched: list[str] = field(default_factory=list)  # phrases no concept matched (reported, not dropped)
     actions: list[ActionMatch] = field(default_factory=list)
-    # what it was built from: the phrases, the actions allowed, and the matches before `_resolve`
+    # what it was built from: the phrases, each clause's similarities, the actions allowed, the
+    # matches before `_resolve` and the rules' (posecode id, clause) pairs
     phrases: tuple[str, ...] = ()
     allowed: frozenset | None = None
     matched: list[SelectedPosecode] = field(default_factory=list, repr=False)
+    read: tuple[tuple[str, dict], ...] = field(default=(), repr=False)
+    rules: tuple[tuple[str, str], ...] = ()
+    min_similarity: float = 0.5
+    margin: float = 0.03
 
     # ---- construction -----------------------------------------------------------------------
     @classmethod
@@ -264,23 +269,29 @@ class TextScore:
         actions that may be chosen (None: all; the parser passes the ones it accepted)."""
         if isinstance(phrases, str):
             phrases = [phrases]
+        read = tuple((clause, _sims(_neutral(clause)[0])) for phrase in phrases for clause in _clauses(phrase))
+        return cls(phrases=tuple(phrases), read=read, min_similarity=min_similarity, margin=margin,
+                   rules=tuple(extra)).allowing(allowed)
+
+    def allowing(self, allowed: set[str] | None) -> "TextScore":
+        """This score with only the library actions `allowed` chosen (None: all), as
+        `from_phrases(..., allowed=allowed)` selects them; the phrases are not matched again."""
         matched, unmatched, actions = [], [], []
-        for phrase in phrases:
-            for clause in _clauses(phrase):
-                got = _match_clause(clause, min_similarity, margin, actions, allowed)
-                if got:
-                    matched += got
-                elif got is None and not (actions and actions[-1].clause == clause):
-                    unmatched.append(clause)
-        score = cls([], unmatched, actions, tuple(phrases), None if allowed is None else frozenset(allowed), matched)
-        return score.with_rules(extra)
+        for clause, sims in self.read:
+            got = _match_clause(clause, sims, self.min_similarity, self.margin, actions, allowed)
+            if got:
+                matched += got
+            elif got is None and not (actions and actions[-1].clause == clause):
+                unmatched.append(clause)
+        return replace(self, unmatched=unmatched, actions=actions, matched=matched,
+                       allowed=None if allowed is None else frozenset(allowed)).with_rules(self.rules)
 
     def with_rules(self, extra: list[tuple[str, str]]) -> "TextScore":
         """This score with the posecodes rules ask for, `extra` (posecode id, clause) pairs, as
         `from_phrases(..., extra=extra)` selects them; the phrases are not matched again."""
         rules = [SelectedPosecode(pid, clause, "(rule)", 1.0, False, (pid,), "all", "rule") for pid, clause in extra]
-        return TextScore(_resolve(self.matched + rules), list(self.unmatched), list(self.actions), self.phrases,
-                         self.allowed, self.matched)
+        return replace(self, posecodes=_resolve(self.matched + rules), unmatched=list(self.unmatched),
+                       actions=list(self.actions), rules=tuple(extra))
 
     @property
     def touches(self) -> list[tuple[str, str, str]]:
@@ -443,12 +454,11 @@ def _is_sided(name: str) -> bool:
     return not name.startswith(ACTION) and "{s}" in CONCEPTS[name][0]
 
 
-def _match_clause(clause: str, min_similarity: float, margin: float,
+def _match_clause(clause: str, sims: dict, min_similarity: float, margin: float,
                   actions: list[ActionMatch] | None = None, allowed: set[str] | None = None) -> list[SelectedPosecode] | None:
     """The posecodes a clause asks for ([] when it is understood and asks for none), None when
-    nothing matches it."""
-    text, side, negated = _neutral(clause)
-    sims = _sims(text)
+    nothing matches it; `sims`: its side-neutral words' `_sims`."""
+    _, side, negated = _neutral(clause)
     if allowed is not None:
         sims = {k: v for k, v in sims.items() if not k.startswith(ACTION) or k[len(ACTION):] in allowed}
     ranked = sorted(sims, key=lambda k: -sims[k][0])
