@@ -11,15 +11,11 @@ from interact.body.parts_vocab import base_name, sided
 from interact.body.self_contact import SelfContact, surface
 from interact.body.subset import even_subset
 from interact.errors import InteractError
-from interact.text.language.tuning import STANDING_LIKE
+from interact.text.language.tuning import STANDING_LIKE, SUPPORT_POSTURE
 
-SUPPORT_POSTURE = {"buttocks": "sitting", "back": "lying", "upper_back": "lying", "belly": "lying", "chest": "lying",
-                   "sole": "standing", "foot": "standing", "heel": "standing", "knee": "kneeling", "shin": "kneeling"}
 SUPPORT_ORDER = ["buttocks", "back", "upper_back", "belly", "chest", "knee", "shin", "sole", "foot", "heel"]
 PRONE_PARTS = ("belly", "chest", "face")
 HAND_PARTS = ("hand", "fingers", "fingertips", "palm", "thumb")
-# a posecode's "on the ground" quantity -> the body part that rests on the floor
-GROUND_PARTS = {"knee_height": "knee", "foot_height": "sole", "wrist_height": "hand"}
 # a contact's body part -> its limb -> the joints the pose prior leaves to the prompt when a
 # contact places that limb
 LIMB_JOINTS = {"arm": ("collar", "shoulder", "elbow"), "leg": ("hip", "knee", "ankle")}
@@ -94,13 +90,11 @@ class Problem:
 
             self.align = AlignmentModel.load().to(self.device)
             self.align_text = torch.as_tensor(encode([", ".join(phrases)])[0], device=self.device)
-        implied = self._implied_relations(intent, scene, self.text)
-        self.implied = [rel for rel, _ in implied]
-        alternative = {id(rel): alt for rel, alt in implied}
         # a foot resting on the body (a tree pose, an ankle on a knee) is not on the floor
         lifted = {t.contact.body_part.split("_", 1)[0] for t in self.touches if not t.contact.apart
                   and base_name(t.contact.body_part) in ("foot", "sole", "heel", "toes")}
-        for rel in list(intent.relations) + self.implied:
+        said = [(rel, None) for rel in intent.relations] + [(rel, rel.alternative) for rel in intent.implied]
+        for rel, alternative in said:
             mesh = scene.part_mesh(rel.object_part)
             normal = scene.part_normal(rel.object_part)
             top = None
@@ -119,7 +113,7 @@ class Problem:
                     centroid=np.asarray(mesh.centroid), bounds=np.asarray(mesh.bounds),
                     groups=self._groups(body, bp, parts[bp], flat=self._floorlike(mesh, normal)),
                     palm=self._palm(body, bp) if rel.kind in SIDED_KINDS and normal is not None else None,
-                    alternative=alternative.get(id(rel))))
+                    alternative=alternative))
         self.posture = intent.posture or self._posture_from_support()
         self.self_contact = SelfContact(body, self.device, [(t.ids, t.surface_ids) for t in self.touches
                                                             if not t.contact.apart])
@@ -223,46 +217,6 @@ class Problem:
         back = core[np.argsort(np.linalg.norm(v[core] - top, axis=1))[:k]]
         return palm, back
 
-    @staticmethod
-    def _implied_relations(intent, scene, text=None) -> list[tuple]:
-        """Contacts a person expects without saying them, as (Relation, alternative or None):
-        standing, the soles rest on the floor; off the feet with nothing to rest on (kneeling,
-        on all fours), the parts the requested pose puts on the ground do (`ground_contacts`;
-        kneeling on either knee is a group of two options, whichever is nearer); seated on
-        furniture, the feet rest on the floor, unless the prompt places the feet itself, the
-        posture is riding/lying, or the floor in front of the seat is out of reach or covered (a
-        boat's hull, a high stool)."""
-        from interact.text.language.intent import Relation
-
-        if "floor.surface" not in scene.part_names():
-            return []
-        supports = [r for r in intent.relations if base_name(sided(r.body_part)[0]) in SUPPORT_POSTURE and r.kind == "on"]
-        if not supports and intent.posture in (None, *STANDING_LIKE):
-            return [(Relation("soles", "floor.surface", "on", clause="(implied: standing on the floor)",
-                              score=0.5, source="implied"), None)]
-        if not supports and intent.posture != "sitting":
-            return _on_the_ground(intent, text)
-        if intent.posture != "sitting":
-            return []
-        feet = {"feet", "soles", "heels", "toes", "left_foot", "right_foot", "left_sole", "right_sole", "legs"}
-        if any(r.body_part in feet for r in intent.relations):
-            return []
-        seat = next((r for r in intent.relations if r.body_part == "buttocks"), None)
-        if seat is not None and scene.owner(seat.object_part).type == "floor":
-            return []                                   # sitting on the floor itself
-        if seat is not None:
-            floor = scene.floor_height or 0.0
-            mesh = scene.part_mesh(seat.object_part)
-            if mesh.bounds[1, 2] - floor > 0.65:      # too high for the feet to reach the floor
-                return []
-            facing = np.asarray(scene.owner(seat.object_part).facing, dtype=float)
-            centre = np.asarray(mesh.centroid)
-            probe = np.array([[*(centre[:2] + 0.35 * facing[:2]), floor + 0.01]])
-            if scene.sdf(probe)[0] < 0.009:             # the floor is not the nearest surface there
-                return []
-        return [(Relation("soles", "floor.surface", "on", clause="(implied: seated feet rest on the floor)",
-                          score=0.5, source="implied"), None)]
-
     def _posture_from_support(self) -> str:
         for t in self.targets:
             if t.is_support:
@@ -285,42 +239,3 @@ class Problem:
         """Lying face down: the front of the trunk is what rests on the support."""
         s = self.support
         return s is not None and base_name(s.body_part) in PRONE_PARTS
-
-
-def ground_contacts(posecode: str) -> list[str]:
-    """Sided body parts a posecode puts on the ground: its "on the ground" contact terms, through
-    the posecodes it includes ("kneeling_on_left_knee" -> left_knee, right_sole)."""
-    from interact.text.pose.posecodes import POSECODES
-
-    code = POSECODES[posecode]
-    out = []
-    for term in code.terms:
-        if isinstance(term, str):
-            out += [p for p in ground_contacts(term) if p not in out]
-        elif code.kind == "contact" and term[2] == "<" and term[0] in GROUND_PARTS and term[1]:
-            out.append(f"{term[1]}_{GROUND_PARTS[term[0]]}")
-    return out
-
-
-def _on_the_ground(intent, text) -> list[tuple]:
-    """Floor contacts of a body off its feet with nothing to rest on: the ground contacts of the
-    requested posecodes (an "either side" posecode gives a group of options), else both knees
-    when kneeling."""
-    from interact.text.language.intent import Relation
-
-    out, group = [], 0
-    for sel in (text.posecodes if text is not None else []):
-        if sel.negated:
-            continue
-        options = [ground_contacts(i) for i in sel.ids] if sel.mode == "any" else [
-            [p for i in sel.ids for p in ground_contacts(i)]]
-        options = [o for o in options if o]
-        for k, parts in enumerate(options):
-            alt = (group, k) if len(options) > 1 else None
-            out += [(Relation(p, "floor.surface", "on", clause=f"(implied: {sel.phrase})", score=0.5,
-                              source="posture"), alt) for p in parts
-                    if not any(r.body_part == p and a == alt for r, a in out)]
-        group += len(options) > 1
-    if not out and intent.posture == "kneeling":
-        out = [(Relation("knees", "floor.surface", "on", clause="(implied: kneeling)", score=0.5, source="posture"), None)]
-    return out

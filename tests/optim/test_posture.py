@@ -12,11 +12,12 @@ from interact.body.prior import SEED_POSTURES, joint_limits, pose_prior
 from interact.optim.candidates import initial_candidates
 from interact.optim.config import OptimConfig
 from interact.optim.objective import Objective
-from interact.optim.problem import Problem, ground_contacts
+from interact.optim.problem import Problem
 from interact.optim.solver import _evaluate, _pose, annealed
 from interact.optim.verify import verify_candidates
 from interact.scene import Scene
 from interact.text.language.parse import parse
+from interact.text.pose.posecodes import ground_contacts
 
 
 @pytest.fixture(scope="module")

@@ -280,6 +280,24 @@ def test_the_pose_score_is_the_optimisers_rules_included():
     assert parse("sitting on the saddle", scene("bike")).pose_score is None
 
 
+def test_the_contacts_a_posture_implies_are_the_parsers():
+    """Seated with nothing said of the feet, they rest on the floor, unless the floor before the
+    seat is covered (a boat's hull); kneeling on one knee rests on either knee and the other foot,
+    two options of one group; the intent carries them for the optimiser."""
+    def implied(prompt, where):
+        return [(r.body_part, r.object_part, r.alternative) for r in parse(prompt, scene(where)).implied]
+
+    assert implied("sitting on the bench", "bench") == [("soles", "floor.surface", None)]
+    assert implied("sitting in the boat", "boat") == []
+    assert implied("sitting on the bed with both feet on the floor", "bedroom") == []
+    assert implied("kneeling on one knee", "empty_room") == [
+        ("left_knee", "floor.surface", (0, 0)), ("right_sole", "floor.surface", (0, 0)),
+        ("right_knee", "floor.surface", (0, 1)), ("left_sole", "floor.surface", (0, 1))]
+    assert parse("sitting").implied == []   # on the bare floor itself
+    d = json.loads(json.dumps(parse("sitting on the bench", scene("bench")).to_dict()))
+    assert d["implied"][0]["clause"] == "(implied: seated feet rest on the floor)"
+
+
 def test_unrelated_and_negated_are_not_relations():
     s = scene("piano_room")
     for prompt in ("looking at the piano", "the weather is nice today", "not touching the piano"):

@@ -18,6 +18,15 @@ class Relation:
 
 
 @dataclass
+class Implied(Relation):
+    """A contact the prompt implies without saying it (a standing body's soles on the floor);
+    `alternative`: (group, option) when one option of a group must touch, whichever is nearer
+    (kneeling on either knee)."""
+
+    alternative: tuple[int, int] | None = None
+
+
+@dataclass
 class SelfContact:
     """A body part resting on another part of the same body: `body_part` (a sided part name) on
     `surface` (an `interact.body.self_contact.surface` name: a part, a head region, a hip);
@@ -49,12 +58,13 @@ class Intent:
     pose_score: object = field(default=None, repr=False, compare=False)   # the pose phrases' TextScore
     clauses: list[dict] = field(default_factory=list)       # {clause, read_as}: how each clause was read
     missing: list[dict] = field(default_factory=list)       # {named, clause, reason}: an object the scene lacks
+    implied: list[Implied] = field(default_factory=list)    # contacts the posture implies, beside `relations`
 
     def to_dict(self) -> dict:
         d = asdict(self)
         del d["pose_score"]
         d["affordances"] = [{"object": o, "action": a} for o, a in self.affordances]
-        for r in d["relations"]:
+        for r in d["relations"] + d["implied"]:
             r["score"] = round(float(r["score"]), 4)
         return d
 

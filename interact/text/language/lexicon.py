@@ -27,6 +27,9 @@ class FloorOnly:
     def part_names(self):
         return ["floor.surface"]
 
+    def owner(self, part):
+        return self.objects[0]
+
 
 def as_words(s: str) -> str:
     return s.replace("_", " ").replace(".", " ").strip()

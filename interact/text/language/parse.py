@@ -26,7 +26,8 @@ result:
 
 The parse runs in named steps: each clause is read (`_read_clause`) and handed to the first
 step that takes it (`_CLAUSE_STEPS`); then the posture is chosen, affordances waiting on it are
-settled, relations are merged and the posture's support is added.
+settled, relations are merged, the posture's support is added, the pose score is made and the
+contacts the result implies without words are found (`Intent.implied`).
 """
 
 from __future__ import annotations
@@ -34,16 +35,19 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
-from interact.body.parts_vocab import family, overlaps, split_part
+import numpy as np
+
+from interact.body.parts_vocab import base_name, family, overlaps, sided, split_part
 from interact.errors import InteractError
 from interact.text.language import tuning as T
 from interact.text.language import vocab as V
 from interact.text.language.clauses import WORD, Mention, facing_of, preposition
 from interact.text.language import self_touch
-from interact.text.language.intent import Intent, Relation, SelfContact
+from interact.text.language.intent import Implied, Intent, Relation, SelfContact
 from interact.text.language.lexicon import FloorOnly, as_words
 from interact.text.language.matching import Matcher
 from interact.text.pose.actions import load as ACTIONS
+from interact.text.pose.posecodes import ground_contacts
 from interact.text.pose.score import TextScore, best_action, nearest_actions
 
 WIDE = frozenset({"wide", "widely", "spread", "apart"})
@@ -518,6 +522,61 @@ def _support(p: Matcher, intent: Intent, relations: list[Relation], prompt: str,
     return [Relation("belly" if front else "back", "floor.surface", "on", "(lying)", 1.0, "posture")]
 
 
+def _implied(scene, intent: Intent) -> list[Implied]:
+    """Contacts a person expects without saying them: standing, the soles rest on the floor; off
+    the feet with nothing to rest on (kneeling, on all fours), the parts the requested pose puts
+    on the ground do (`_on_the_ground`); seated on furniture, the feet rest on the floor, unless
+    the prompt places the feet itself, the posture is riding/lying, or the floor in front of the
+    seat is out of reach or covered (a boat's hull, a high stool)."""
+    if "floor.surface" not in scene.part_names():
+        return []
+    supports = [r for r in intent.relations if base_name(sided(r.body_part)[0]) in T.SUPPORT_POSTURE and r.kind == "on"]
+    if not supports and intent.posture in (None, *T.STANDING_LIKE):
+        return [Implied("soles", "floor.surface", "on", "(implied: standing on the floor)", 0.5, "implied")]
+    if not supports and intent.posture != "sitting":
+        return _on_the_ground(intent)
+    if intent.posture != "sitting":
+        return []
+    feet = {"feet", "soles", "heels", "toes", "left_foot", "right_foot", "left_sole", "right_sole", "legs"}
+    if any(r.body_part in feet for r in intent.relations):
+        return []
+    seat = next((r for r in intent.relations if r.body_part == "buttocks"), None)
+    if seat is not None and scene.owner(seat.object_part).type == "floor":
+        return []                                   # sitting on the floor itself
+    if seat is not None:
+        floor = scene.floor_height or 0.0
+        mesh = scene.part_mesh(seat.object_part)
+        if mesh.bounds[1, 2] - floor > 0.65:      # too high for the feet to reach the floor
+            return []
+        facing = np.asarray(scene.owner(seat.object_part).facing, dtype=float)
+        centre = np.asarray(mesh.centroid)
+        probe = np.array([[*(centre[:2] + 0.35 * facing[:2]), floor + 0.01]])
+        if scene.sdf(probe)[0] < 0.009:             # the floor is not the nearest surface there
+            return []
+    return [Implied("soles", "floor.surface", "on", "(implied: seated feet rest on the floor)", 0.5, "implied")]
+
+
+def _on_the_ground(intent: Intent) -> list[Implied]:
+    """Floor contacts of a body off its feet with nothing to rest on: the ground contacts of the
+    pose score's posecodes (an "either side" posecode gives a group of options, kneeling on
+    either knee), else both knees when kneeling."""
+    out, group = [], 0
+    for sel in (intent.pose_score.posecodes if intent.pose_score is not None else []):
+        if sel.negated:
+            continue
+        options = [ground_contacts(i) for i in sel.ids] if sel.mode == "any" else [
+            [p for i in sel.ids for p in ground_contacts(i)]]
+        options = [o for o in options if o]
+        for k, parts in enumerate(options):
+            alt = (group, k) if len(options) > 1 else None
+            out += [Implied(p, "floor.surface", "on", f"(implied: {sel.phrase})", 0.5, "posture", alt) for p in parts
+                    if not any(r.body_part == p and r.alternative == alt for r in out)]
+        group += len(options) > 1
+    if not out and intent.posture == "kneeling":
+        out = [Implied("knees", "floor.surface", "on", "(implied: kneeling)", 0.5, "posture")]
+    return out
+
+
 def _note_ambiguous(p: Matcher, intent: Intent, prompt: str) -> None:
     """Warn when a relation's object is one of several of its type the prompt does not tell apart."""
     words = set(WORD.findall(prompt.lower()))
@@ -571,6 +630,7 @@ def _parse(p: Matcher, prompt: str) -> Intent:
             seen.add(key)
             st.intent.relations.append(r)
     _pose_score(st.intent)
+    st.intent.implied = _implied(p.scene, st.intent)
     _note_ambiguous(p, st.intent, prompt)
     for c in st.intent.clauses:   # pose phrases the pose vocabulary does not know
         if c["read_as"] == "pose phrase" and c["clause"] in st.intent.suggestions:

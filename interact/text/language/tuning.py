@@ -24,6 +24,9 @@ TIE = 0.01           # stated postures this close count as a tie
 SPECIFICITY = ["riding", "lying", "kneeling", "squatting", "sitting", "leaning", "walking", "standing"]
 
 STANDING_LIKE = ("standing", "squatting", "walking", "leaning")
+# a body part resting "on" something -> the posture it carries
+SUPPORT_POSTURE = {"buttocks": "sitting", "back": "lying", "upper_back": "lying", "belly": "lying", "chest": "lying",
+                   "sole": "standing", "foot": "standing", "heel": "standing", "knee": "kneeling", "shin": "kneeling"}
 SUPPORT_FAMILY = {"standing": "foot", "squatting": "foot", "walking": "foot", "leaning": "foot",
                   "sitting": "seat", "lying": None, "kneeling": "leg", "riding": "seat"}
 

@@ -277,3 +277,19 @@ TORSO_OFF_VERTICAL = frozenset({
     "torso_horizontal", "torso_lean_forward", "torso_lean_back", "facing_up", "facing_down", "bending_forward",
     "all_fours", "bowing", "deep_bow", "handstand", "headstand", "lying_on_back", "lying_on_front", "lying_on_left_side", "lying_on_right_side",
 })
+
+# an "on the ground" quantity -> the body part that rests on the floor
+GROUND_PARTS = {"knee_height": "knee", "foot_height": "sole", "wrist_height": "hand"}
+
+
+def ground_contacts(posecode: str) -> list[str]:
+    """Sided body parts a posecode puts on the ground: its "on the ground" contact terms, through
+    the posecodes it includes ("kneeling_on_left_knee" -> left_knee, right_sole)."""
+    code = POSECODES[posecode]
+    out = []
+    for term in code.terms:
+        if isinstance(term, str):
+            out += [p for p in ground_contacts(term) if p not in out]
+        elif code.kind == "contact" and term[2] == "<" and term[0] in GROUND_PARTS and term[1]:
+            out.append(f"{term[1]}_{GROUND_PARTS[term[0]]}")
+    return out
