@@ -358,7 +358,8 @@ def _accept_actions(st: _State, found: TextScore) -> None:
     """Keep the actions that fit the prompt: their posture goes with the chosen one, and a clause
     that names its own self-contact keeps an action only if it moves the same part ("left foot
     on the right thigh" is not "hand on the thigh"). Their touches become self-contacts, unless
-    the clause states its own; what is still not understood gets the three nearest actions."""
+    the clause states its own; the pose score keeps the kept actions only (from the same
+    matches), and what is still not understood gets the three nearest actions."""
     intent = st.intent
     explicit = list(intent.self_contacts)
     for a in found.actions:
@@ -378,8 +379,7 @@ def _accept_actions(st: _State, found: TextScore) -> None:
             if body_part not in have and not any((x.body_part, x.surface) == (body_part, surface)
                                                  for x in intent.self_contacts):
                 intent.self_contacts.append(SelfContact(body_part, surface, False, a.clause, "action"))
-    ts = found.allowing({a["action"] for a in intent.actions})
-    intent.pose_score = ts
+    intent.pose_score = ts = found.allowing({a["action"] for a in intent.actions})
     for clause in intent.unknown + [u for u in ts.unmatched if u not in intent.unknown]:
         near = [name for name, _ in nearest_actions(clause)]
         intent.suggestions[clause] = near
