@@ -258,6 +258,46 @@ def test_missing_object_warns(prompt, word, where):
     assert not intent.relations and intent.unknown == [prompt]
 
 
+def test_a_missing_object_is_recorded_once_and_each_clause_naming_it_warns():
+    intent = parse("lying on the sofa with the head on the sofa", scene("bench"))
+    assert [(m["named"], m["clause"]) for m in intent.missing] == [("sofa", "lying on the sofa")]
+    assert sum("names 'sofa'" in w for w in intent.warnings) == 2, intent.warnings
+    intent = parse("standing on the counter, then sitting on the counter", scene("bench"))
+    assert [m["named"] for m in intent.missing] == ["counter"]
+    assert sum("no counter found" in w for w in intent.warnings) == 2, intent.warnings
+    intent = parse("sitting on the chair next to the chair", scene("bench"))
+    assert len(intent.missing) == 1 and sum("names 'chair'" in w for w in intent.warnings) == 1, intent.warnings
+
+
+def test_the_pose_score_is_the_optimisers_rules_included():
+    """A walk the words say no more of scores as "walking", a hand on the head keeps the head up,
+    "held wide" sets the hands apart; a prompt that asks nothing of the pose has no score."""
+    assert parse("walking on a bridge", scene("bridge")).pose_score.phrases == ("walking",)
+    ts = parse("standing with the right hand on the head", scene("empty_room")).pose_score
+    assert {"right_hand_on_head", "head_upright"} <= {s.id for s in ts.posecodes}
+    ts = parse("rowing the canoe with both hands on the paddle held wide", scene("boat")).pose_score
+    assert [s.id for s in ts.posecodes] == ["hands_wide"]
+    assert parse("sitting on the saddle", scene("bike")).pose_score is None
+
+
+def test_the_contacts_a_posture_implies_are_the_parsers():
+    """Seated with nothing said of the feet, they rest on the floor, unless the floor before the
+    seat is covered (a boat's hull); kneeling on one knee rests on either knee and the other foot,
+    two options of one group; the intent carries them for the optimiser."""
+    def implied(prompt, where):
+        return [(r.body_part, r.object_part, r.alternative) for r in parse(prompt, scene(where)).implied]
+
+    assert implied("sitting on the bench", "bench") == [("soles", "floor.surface", None)]
+    assert implied("sitting in the boat", "boat") == []
+    assert implied("sitting on the bed with both feet on the floor", "bedroom") == []
+    assert implied("kneeling on one knee", "empty_room") == [
+        ("left_knee", "floor.surface", (0, 0)), ("right_sole", "floor.surface", (0, 0)),
+        ("right_knee", "floor.surface", (0, 1)), ("left_sole", "floor.surface", (0, 1))]
+    assert parse("sitting").implied == []   # on the bare floor itself
+    d = json.loads(json.dumps(parse("sitting on the bench", scene("bench")).to_dict()))
+    assert d["implied"][0]["clause"] == "(implied: seated feet rest on the floor)"
+
+
 def test_unrelated_and_negated_are_not_relations():
     s = scene("piano_room")
     for prompt in ("looking at the piano", "the weather is nice today", "not touching the piano"):

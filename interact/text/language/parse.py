@@ -26,7 +26,8 @@ result:
 
 The parse runs in named steps: each clause is read (`_read_clause`) and handed to the first
 step that takes it (`_CLAUSE_STEPS`); then the posture is chosen, affordances waiting on it are
-settled, relations are merged and the posture's support is added.
+settled, relations are merged, the posture's support is added, the pose score is made and the
+contacts the result implies without words are found (`Intent.implied`).
 """
 
 from __future__ import annotations
@@ -34,19 +35,23 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
-from interact.body.parts_vocab import family, overlaps, split_part
+import numpy as np
+
+from interact.body.parts_vocab import base_name, family, overlaps, sided, split_part
 from interact.errors import InteractError
 from interact.text.language import tuning as T
 from interact.text.language import vocab as V
 from interact.text.language.clauses import WORD, Mention, facing_of, preposition
 from interact.text.language import self_touch
-from interact.text.language.intent import Intent, Relation, SelfContact
+from interact.text.language.intent import Implied, Intent, Relation, SelfContact
 from interact.text.language.lexicon import FloorOnly, as_words
 from interact.text.language.matching import Matcher
 from interact.text.pose.actions import load as ACTIONS
+from interact.text.pose.posecodes import ground_contacts
 from interact.text.pose.score import TextScore, best_action, nearest_actions
 
 WIDE = frozenset({"wide", "widely", "spread", "apart"})
+HEAD_SURFACES = ("head", "face", "neck", "forehead", "eyes", "mouth", "chin", "crown", "left_ear", "right_ear")
 
 
 @dataclass
@@ -174,14 +179,12 @@ def _self_contact(p: Matcher, st: _State, c: _Clause) -> bool:
 
 
 def _warn_missing(p: Matcher, st: _State, c: _Clause) -> bool:
-    """A clause naming an object the scene lacks gets a warning (and is read on)."""
+    """A clause naming an object the scene lacks: the object is missing (and the clause is read on)."""
+    have = _have(p)
     for m in c.missing:
-        have = ", ".join(sorted(p.s.objects)) or "nothing"
-        st.intent.warnings.append(f"the prompt names '{m.target}' ('{c.text}') but {p.scene_name} has no "
-                                  f"such object (it has: {have}); that clause makes no contact")
-        if all(x["named"] != m.target for x in st.intent.missing):
-            st.intent.missing.append({"named": m.target, "clause": c.text,
-                                      "reason": f"{p.scene_name} has no {m.target} (it has: {have})"})
+        _note_missing(st.intent, m.target, c.text, f"{p.scene_name} has no {m.target} (it has: {have})",
+                      f"the prompt names '{m.target}' ('{c.text}') but {p.scene_name} has no such object "
+                      f"(it has: {have}); that clause makes no contact")
     return False
 
 
@@ -339,27 +342,27 @@ _CLAUSE_STEPS = (_note_props, _action_naming_things, _warn_missing, _self_contac
 # ---------------------------------------------------------------------------------------------
 # after the clauses
 
-def _find_actions(st: _State) -> list:
-    """Library actions the pose phrases name; their postures, and those of whole-body posecodes
-    (a lunge, a bow), are implied (a stated one wins)."""
-    if not st.intent.pose_phrases:
-        return []
+def _find_actions(st: _State) -> TextScore:
+    """The pose phrases matched (once: the score is made from these matches) and the library
+    actions they name; the actions' postures, and those of whole-body posecodes (a lunge, a bow),
+    are implied (a stated one wins)."""
     ts = TextScore.from_phrases(st.intent.pose_phrases)
     st.codes = {i for sel in ts.posecodes if not sel.negated and sel.mode == "all" for i in sel.ids}
     st.implied += [p for p in (ACTIONS()[a.action].body_posture for a in ts.actions) if p]
     st.implied += [posture for sel in ts.posecodes for i in sel.ids for prefix, posture in T.POSECODE_POSTURES
                    if i.startswith(prefix) and not sel.negated]
-    return ts.actions
+    return ts
 
 
-def _accept_actions(st: _State, found: list) -> None:
+def _accept_actions(st: _State, found: TextScore) -> None:
     """Keep the actions that fit the prompt: their posture goes with the chosen one, and a clause
     that names its own self-contact keeps an action only if it moves the same part ("left foot
     on the right thigh" is not "hand on the thigh"). Their touches become self-contacts, unless
-    the clause states its own; what is still not understood gets the three nearest actions."""
+    the clause states its own; the pose score keeps the kept actions only (from the same
+    matches), and what is still not understood gets the three nearest actions."""
     intent = st.intent
     explicit = list(intent.self_contacts)
-    for a in found:
+    for a in found.actions:
         posture = ACTIONS()[a.action].body_posture
         if posture and intent.posture and posture != intent.posture \
                 and frozenset((posture, intent.posture)) not in T.COMPATIBLE_POSTURES:
@@ -376,13 +379,24 @@ def _accept_actions(st: _State, found: list) -> None:
             if body_part not in have and not any((x.body_part, x.surface) == (body_part, surface)
                                                  for x in intent.self_contacts):
                 intent.self_contacts.append(SelfContact(body_part, surface, False, a.clause, "action"))
-    allowed = {a["action"] for a in intent.actions}
-    ts = TextScore.from_phrases(intent.pose_phrases, allowed=allowed) if intent.pose_phrases else TextScore()
-    intent.pose_score = ts   # the optimiser scores the pose with it
+    intent.pose_score = ts = found.allowing({a["action"] for a in intent.actions})
     for clause in intent.unknown + [u for u in ts.unmatched if u not in intent.unknown]:
         near = [name for name, _ in nearest_actions(clause)]
         intent.suggestions[clause] = near
         intent.warnings.append(f"'{clause}' is not understood; nearest known actions: {', '.join(near)}")
+
+
+def _pose_score(intent: Intent) -> None:
+    """The score the optimiser holds the pose to: the pose phrases' (a walk the words say no more
+    of: "walking"), with the posecodes rules ask for ("held wide"; a hand at the head keeps the
+    head up); None when nothing is asked of the pose."""
+    rules = [(x["id"], x["clause"]) for x in intent.posecodes]
+    if any(c.surface in HEAD_SURFACES and not c.apart for c in intent.self_contacts):
+        rules.append(("head_upright", "(a hand goes to the head, the head stays up)"))
+    score = intent.pose_score
+    if not intent.pose_phrases and intent.posture == "walking":   # the stride is the posture's only mark
+        score = TextScore.from_phrases(["walking"], allowed=set())
+    intent.pose_score = score.with_rules(rules) if score.phrases or rules else None
 
 
 def _held_wide(st: _State, relations: list[Relation]) -> None:
@@ -508,6 +522,61 @@ def _support(p: Matcher, intent: Intent, relations: list[Relation], prompt: str,
     return [Relation("belly" if front else "back", "floor.surface", "on", "(lying)", 1.0, "posture")]
 
 
+def _implied(scene, intent: Intent) -> list[Implied]:
+    """Contacts a person expects without saying them: standing, the soles rest on the floor; off
+    the feet with nothing to rest on (kneeling, on all fours), the parts the requested pose puts
+    on the ground do (`_on_the_ground`); seated on furniture, the feet rest on the floor, unless
+    the prompt places the feet itself, the posture is riding/lying, or the floor in front of the
+    seat is out of reach or covered (a boat's hull, a high stool)."""
+    if "floor.surface" not in scene.part_names():
+        return []
+    supports = [r for r in intent.relations if base_name(sided(r.body_part)[0]) in T.SUPPORT_POSTURE and r.kind == "on"]
+    if not supports and intent.posture in (None, *T.STANDING_LIKE):
+        return [Implied("soles", "floor.surface", "on", "(implied: standing on the floor)", 0.5, "implied")]
+    if not supports and intent.posture != "sitting":
+        return _on_the_ground(intent)
+    if intent.posture != "sitting":
+        return []
+    feet = {"feet", "soles", "heels", "toes", "left_foot", "right_foot", "left_sole", "right_sole", "legs"}
+    if any(r.body_part in feet for r in intent.relations):
+        return []
+    seat = next((r for r in intent.relations if r.body_part == "buttocks"), None)
+    if seat is not None and scene.owner(seat.object_part).type == "floor":
+        return []                                   # sitting on the floor itself
+    if seat is not None:
+        floor = scene.floor_height or 0.0
+        mesh = scene.part_mesh(seat.object_part)
+        if mesh.bounds[1, 2] - floor > 0.65:      # too high for the feet to reach the floor
+            return []
+        facing = np.asarray(scene.owner(seat.object_part).facing, dtype=float)
+        centre = np.asarray(mesh.centroid)
+        probe = np.array([[*(centre[:2] + 0.35 * facing[:2]), floor + 0.01]])
+        if scene.sdf(probe)[0] < 0.009:             # the floor is not the nearest surface there
+            return []
+    return [Implied("soles", "floor.surface", "on", "(implied: seated feet rest on the floor)", 0.5, "implied")]
+
+
+def _on_the_ground(intent: Intent) -> list[Implied]:
+    """Floor contacts of a body off its feet with nothing to rest on: the ground contacts of the
+    pose score's posecodes (an "either side" posecode gives a group of options, kneeling on
+    either knee), else both knees when kneeling."""
+    out, group = [], 0
+    for sel in (intent.pose_score.posecodes if intent.pose_score is not None else []):
+        if sel.negated:
+            continue
+        options = [ground_contacts(i) for i in sel.ids] if sel.mode == "any" else [
+            [p for i in sel.ids for p in ground_contacts(i)]]
+        options = [o for o in options if o]
+        for k, parts in enumerate(options):
+            alt = (group, k) if len(options) > 1 else None
+            out += [Implied(p, "floor.surface", "on", f"(implied: {sel.phrase})", 0.5, "posture", alt) for p in parts
+                    if not any(r.body_part == p and r.alternative == alt for r in out)]
+        group += len(options) > 1
+    if not out and intent.posture == "kneeling":
+        out = [Implied("knees", "floor.surface", "on", "(implied: kneeling)", 0.5, "posture")]
+    return out
+
+
 def _note_ambiguous(p: Matcher, intent: Intent, prompt: str) -> None:
     """Warn when a relation's object is one of several of its type the prompt does not tell apart."""
     words = set(WORD.findall(prompt.lower()))
@@ -560,6 +629,8 @@ def _parse(p: Matcher, prompt: str) -> Intent:
         if key not in seen:
             seen.add(key)
             st.intent.relations.append(r)
+    _pose_score(st.intent)
+    st.intent.implied = _implied(p.scene, st.intent)
     _note_ambiguous(p, st.intent, prompt)
     for c in st.intent.clauses:   # pose phrases the pose vocabulary does not know
         if c["read_as"] == "pose phrase" and c["clause"] in st.intent.suggestions:
@@ -608,10 +679,23 @@ def _phrase(m: Mention) -> str:
     return side + m.text
 
 
+def _note_missing(intent: Intent, named: str, clause: str, reason: str, warning: str) -> None:
+    """The prompt names `named`, which the scene lacks or cannot give: recorded once in
+    `intent.missing`, with the first clause naming it and why; each clause naming it warns once."""
+    if all(m["named"] != named for m in intent.missing):
+        intent.missing.append({"named": named, "clause": clause, "reason": reason})
+    if warning not in intent.warnings:
+        intent.warnings.append(warning)
+
+
+def _have(p: Matcher) -> str:
+    return ", ".join(sorted(p.s.objects)) or "nothing"
+
+
 def _note_unfound_support(p: Matcher, st: _State, c: _Clause) -> None:
     """ "on the kitchen counter" where nothing in the scene is called a counter (a mesh whose top
-    was not found): the named support is missing, whatever else the clause matched (an object the
-    clause names and the scene lacks is recorded, with its warning, by `_warn_missing`)."""
+    was not found): the named support is missing, whatever else the clause matched (a word the
+    clause names as an object the scene lacks is `_warn_missing`'s)."""
     from interact.scene.discover import SUPPORT_WORDS
 
     for word in SUPPORT_WORDS:
@@ -619,11 +703,9 @@ def _note_unfound_support(p: Matcher, st: _State, c: _Clause) -> None:
         at = [i for i in range(len(c.tokens) - n + 1) if tuple(c.tokens[i:i + n]) == word]
         if at and preposition(c.tokens, at[0]) == "contact" and not set(word) & p.s.scene_words:
             named = " ".join(word)
-            if all(m["named"] != named for m in st.intent.missing) and all(m.target != named for m in c.missing):
-                have = ", ".join(sorted(p.s.objects)) or "nothing"
-                st.intent.missing.append({"named": named, "clause": c.text,
-                                          "reason": f"no {named} found in {p.scene_name} (it has: {have})"})
-                st.intent.warnings.append(f"'{c.text}': no {named} found in {p.scene_name}")
+            if all(m.target != named for m in c.missing):
+                _note_missing(st.intent, named, c.text, f"no {named} found in {p.scene_name} (it has: {_have(p)})",
+                              f"'{c.text}': no {named} found in {p.scene_name}")
             return
 
 
@@ -637,11 +719,9 @@ def _note_dropped(intent: Intent, named: list) -> None:
         return
     for c, objects in named:
         if c.posture in ("sitting", "lying") and c.p_score >= T.T_POSTURE and not objects & used:
-            what = c.objs[0].text
-            intent.missing.append({"named": what, "clause": c.text,
-                                   "reason": f"{', '.join(sorted(objects))} has no surface found to be {c.posture} "
-                                             f"on; the body is {c.posture} on the floor"})
-            intent.warnings.append(f"'{c.text}': {intent.missing[-1]['reason']}")
+            reason = (f"{', '.join(sorted(objects))} has no surface found to be {c.posture} on; the body is "
+                      f"{c.posture} on the floor")
+            _note_missing(intent, c.objs[0].text, c.text, reason, f"'{c.text}': {reason}")
 
 
 def parse(prompt: str, scene=None, encoder=None) -> Intent:
