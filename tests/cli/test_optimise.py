@@ -46,6 +46,22 @@ def test_a_named_object_the_scene_lacks_stays_a_failed_check(tmp_path, capsys):
     assert "[MISS] horse" in capsys.readouterr().out
 
 
+def test_a_seat_the_scene_lacks_is_missing_and_the_body_sits_on_what_is_there(tmp_path, capsys):
+    """ "sitting on the chair" on a bench: the chair is a failed check, and the body sits on the
+    bench (said in a warning), not in the air beside it."""
+    import json
+
+    out = tmp_path / "chair"
+    rc = main(["optimise", "--text", "sitting on the chair", "--scene", "bench", "--out", str(out), "--config", "fast",
+               "--no-picture", "--quiet"])
+    assert rc == 3
+    report = json.loads((out / "report.json").read_text())
+    assert [u["named"] for u in report["checks"]["unmet"]] == ["chair"]
+    seat = [r for r in report["checks"]["relations"] if r["body_part"] == "buttocks"]
+    assert [(r["object_part"], r["holds"]) for r in seat] == [("bench.seat", True)], report["checks"]["relations"]
+    assert "sitting on bench.seat instead" in capsys.readouterr().err
+
+
 def test_refuses_an_existing_folder(tmp_path):
     out = tmp_path / "out"
     out.mkdir()

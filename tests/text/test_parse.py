@@ -249,13 +249,22 @@ def test_contact_kind():
     assert [(r.body_part, r.kind) for r in intent.relations if "railing" in r.object_part] == [("right_hand", "gripping")]
 
 
-@pytest.mark.parametrize("prompt,word,where", [("playing the guitar", "guitar", "piano_room"),
-                                              ("sitting on a chair", "chair", "piano_room"),
-                                              ("sitting on a stool", "stool", "bedroom")])
-def test_missing_object_warns(prompt, word, where):
+@pytest.mark.parametrize("prompt,word,where,support", [("playing the guitar", "guitar", "piano_room", None),
+                                                      ("sitting on a chair", "chair", "piano_room", "bench.seat"),
+                                                      ("sitting on a stool", "stool", "bedroom", "bed.mattress"),
+                                                      ("sitting on a chair", "chair", "empty_room", "floor.surface")])
+def test_missing_object_warns(prompt, word, where, support):
+    """The absent object is recorded and warned of; a posture the clause states still holds, on
+    what the scene gives for it (said in a warning), never in the air."""
     intent = parse(prompt, scene(where))
     assert any(word in w and where in w for w in intent.warnings), intent.warnings
-    assert not intent.relations and intent.unknown == [prompt]
+    assert [m["named"] for m in intent.missing] == [word]
+    if support is None:
+        assert not intent.relations and intent.unknown == [prompt]
+        return
+    assert intent.posture == "sitting" and not intent.unknown
+    assert [(r.body_part, r.object_part) for r in intent.relations] == [("buttocks", support)]
+    assert any(w.endswith(f"sitting on {support} instead") for w in intent.warnings), intent.warnings
 
 
 def test_a_missing_object_is_recorded_once_and_each_clause_naming_it_warns():

@@ -82,7 +82,7 @@ class _State:
     stated: list[tuple[float, str, str]] = field(default_factory=list)   # (score, posture, clause)
     implied: list[str] = field(default_factory=list)
     tentative: list[tuple[tuple[str, str], str | None, list[Relation]]] = field(default_factory=list)
-    support_blocked: bool = False
+    unnamed: list[str] = field(default_factory=list)   # absent objects a posture was stated on ("sitting on the chair")
     previous: set[str] = field(default_factory=set)    # objects the last clause named
     before: set[str] = field(default_factory=set)      # ... and the one before it (for the clause now read)
     all_places: set[str] = field(default_factory=set)  # objects named only as where the body is ("at the table")
@@ -201,13 +201,17 @@ def _negated(p: Matcher, st: _State, c: _Clause) -> bool:
 
 
 def _names_missing_object(p: Matcher, st: _State, c: _Clause) -> bool:
-    """A clause about an absent object keeps only its stated posture (and no support contact)."""
+    """A clause about an absent object makes no contact with it. A posture it states still holds,
+    on what the scene gives for that posture ("sitting on the chair" where there is only a bench:
+    the bench; the chair stays missing). A clause with neither a posture nor a body part ("playing
+    the guitar") is not understood."""
     if not c.missing:
         return False
     if c.p_score >= T.T_POSTURE:
         st.stated.append((c.p_score, c.posture, c.text))
-        st.support_blocked = True
-    st.intent.unknown.append(c.text)
+        st.unnamed += [m.text for m in c.missing]
+    elif not c.bodies:
+        st.intent.unknown.append(c.text)
     return True
 
 
@@ -621,8 +625,11 @@ def _parse(p: Matcher, prompt: str) -> Intent:
     relations = _merge_relations(st)
     _held_wide(st, relations)
     relations += _one_foot(p, st, relations)
-    if not st.support_blocked:
-        relations += _support(p, st.intent, relations, prompt, st.all_places)
+    support = _support(p, st.intent, relations, _without(prompt, st.unnamed), st.all_places)
+    if st.unnamed and support:
+        on = ", ".join(sorted({r.object_part for r in support}))
+        st.intent.warnings.append(f"no {' or '.join(st.unnamed)} in {p.scene_name}: {st.intent.posture} on {on} instead")
+    relations += support
     seen = set()
     for r in relations:
         key = (r.body_part, r.object_part)
@@ -677,6 +684,14 @@ def _subject(tokens: list[str], mentions: list[Mention]) -> str | None:
 def _phrase(m: Mention) -> str:
     side = {"left": "the left ", "right": "the right ", "both": "both "}.get(m.side, "the ")
     return side + m.text
+
+
+def _without(prompt: str, words: list[str]) -> str:
+    """The prompt with the words naming absent objects taken out: what the scene's supports are
+    ranked against when the object named is not there."""
+    for w in words:
+        prompt = re.sub(rf"\b{re.escape(w)}\b", " ", prompt, flags=re.IGNORECASE)
+    return prompt
 
 
 def _note_missing(intent: Intent, named: str, clause: str, reason: str, warning: str) -> None:
