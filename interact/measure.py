@@ -19,7 +19,6 @@ from __future__ import annotations
 import numpy as np
 
 from interact.tolerances import CONTACT as CONTACT_TOLERANCE
-from interact.tolerances import NON_COLLISION_MIN, PENETRATION_MAX  # noqa: F401  (the table's names, here too)
 
 
 def non_collision(sdf: np.ndarray) -> float:
