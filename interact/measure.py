@@ -1,5 +1,6 @@
 """Measures shared by the optimiser, evaluation and viewer: metrics with the literature's
-definitions (so numbers compare across papers), the tolerances they use, and relation distances.
+definitions (so numbers compare across papers) and relation distances (their tolerances are in
+`interact.tolerances`).
 
 - non-collision (PSI, Zhang et al. 2020; used by POSA, COINS, GenZI): fraction of body vertices
   with scene SDF >= 0;
