@@ -128,6 +128,11 @@ class Objective:
                       and t.normal is not None and float(t.normal[2]) > 0.9]
         self.palms = [(t, *(torch.as_tensor(position[ids], device=dev) for ids in t.palm))
                       for t in problem.targets if t.palm is not None and (position[np.concatenate(t.palm)] >= 0).all()]
+        # every vertex the contact and palm terms read, as one gather (one scatter backward, not one each)
+        self.kept = [x for x in self.targets if len(x[1])]
+        index = [local for _, local, _ in self.kept] + [ids for _, palm, back in self.palms for ids in (palm, back)]
+        self.gather = torch.cat(index) if index else None
+        self.gather_sizes = [len(i) for i in index]
         # the penetration margin keeps a few millimetres of air, except for the parts meant to
         # touch: those may press a millimetre in (a hand's fingers on keys, not above them)
         touching = [t.vertex_ids for t in problem.targets]
@@ -143,7 +148,7 @@ class Objective:
             mass = vertex_masses(problem.body, vertex_ids)
             self.mass = torch.as_tensor(mass / mass.sum(), dtype=torch.float32, device=dev)
         self.directions = DIRECTIONS.to(dev)
-        self.limits = joint_limits().to(dev)
+        self.limits = joint_limits(dev)
         self.prior = pose_prior(str(dev), problem.placed_joints) if self.w.prior > 0 else None
         # the torso stays near vertical for upright postures and for a back leaning against something
         back_lean = any(t.relation.kind == "against" and base_name(t.body_part) in ("back", "upper_back", "lower_back")
@@ -193,10 +198,8 @@ class Objective:
         terms = {"penetration": torch.relu(self.margin - d_scene).sum(1) / verts.shape[1] * 100.0}
         contact, on_surface = zero, zero
         options = {}   # group -> option -> (B,) cost: one option of each group touches, the cheapest
-        # every vertex the contact and palm terms read, gathered at once (one scatter backward, not one each)
-        kept = [x for x in self.targets if len(x[1])]
-        index = [local for _, local, _ in kept] + [ids for _, palm_ids, back_ids in self.palms for ids in (palm_ids, back_ids)]
-        pieces = verts[:, torch.cat(index)].split([len(i) for i in index], 1) if index else []
+        kept = self.kept
+        pieces = verts[:, self.gather].split(self.gather_sizes, 1) if self.gather_sizes else []
         targets = [(t, local, groups, pts) for (t, local, groups), pts in zip(kept, pieces)]
         palm_pts = pieces[len(kept):]
         centres = [palm_pts[2 * k].mean(1) for k in range(len(self.palms))]
