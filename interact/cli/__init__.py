@@ -74,11 +74,11 @@ def main(argv: list[str] | None = None) -> int:
         return 141
 
 
-if __name__ == "__main__":
-    raise SystemExit(main())
-
-
 def message(exc: InteractError, args: argparse.Namespace) -> str:
     """The error's line, with the command's option for the argument it is about (`--candidates`)."""
     option = getattr(args, "_options", {}).get(exc.arg)
     return f"{exc} ({option})" if option else str(exc)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -58,7 +58,7 @@ class Result:
             | {"text_score": best.get("text_score")},
             "checks": {"passed": best["checks_passed"], "total": best["checks_total"],
                        "relations": best["relations"], "posecodes": best["posecodes"],
-                       "self_contacts": best.get("self_contacts", []), "unmet": best.get("unmet", [])},
+                       "self_contacts": best.get("self_contacts", []), "unmet": self.unmet},
             "terms": best["terms"],
             "stages": self.stages,
             "top_k": [{"candidate": r["candidate"], "checks_passed": r["checks_passed"], "total": r["total"]}
@@ -84,7 +84,7 @@ class Result:
         for p in b["posecodes"]:
             mark = "ok " if p["holds"] else "MISS"
             lines.append(f"  [{mark}] {p['text']}  (from '{p['phrase']}')")
-        for u in b.get("unmet", []):
+        for u in self.unmet:
             lines.append(f"  [MISS] {u['named']} ('{u['clause']}'): {u['reason']}")
         lines.append(f"checks     {b['checks_passed']}/{b['checks_total']}   non-collision {b['non_collision']:.3f}   "
                      f"max penetration {100 * b['penetration_max']:.1f} cm   self {100 * b['self_penetration']:.1f} cm   "
@@ -149,10 +149,10 @@ def optimise(text: str, scene, body=None, config: OptimConfig | str | None = Non
     t0 = time.perf_counter()
     intent = parse(text, scene)
     timings["parse"] = time.perf_counter() - t0
-    if not intent.relations and not intent.pose_phrases and intent.posture is None and intent.missing:
-        raise InteractError(f"nothing in scene {scene.name} can satisfy {text!r}: it names "
-                            f"{intent.missing[0]['named']!r}, which scene {scene.name} lacks")
     if not intent.relations and not intent.pose_phrases and intent.posture is None:
+        if intent.missing:
+            raise InteractError(f"nothing in scene {scene.name} can satisfy {text!r}: it names "
+                                f"{intent.missing[0]['named']!r}, which scene {scene.name} lacks")
         raise InteractError(f"nothing in {text!r} could be turned into a pose or a contact in scene "
                             f"{scene.name}; name an action or an object part (interact scenes lists them)")
     params, problem, rows, order, stages, out = solve(intent, scene, body, cfg, device, progress, timings)
