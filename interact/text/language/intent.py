@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 
 
 @dataclass
@@ -61,7 +61,7 @@ class Intent:
     implied: list[Implied] = field(default_factory=list)    # contacts the posture implies, beside `relations`
 
     def to_dict(self) -> dict:
-        d = asdict(self)
+        d = asdict(replace(self, pose_score=None))   # the score is not data: not copied
         del d["pose_score"]
         d["affordances"] = [{"object": o, "action": a} for o, a in self.affordances]
         for r in d["relations"] + d["implied"]:

@@ -38,7 +38,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from interact.body.parts_vocab import base_name, family, overlaps, sided, split_part
+from interact.body.self_contact import HEAD_REGIONS
 from interact.errors import InteractError
+from interact.text.words import negates
 from interact.text.language import tuning as T
 from interact.text.language import vocab as V
 from interact.text.language.clauses import WORD, Mention, facing_of, preposition
@@ -51,7 +53,6 @@ from interact.text.pose.posecodes import ground_contacts
 from interact.text.pose.score import TextScore, best_action, nearest_actions
 
 WIDE = frozenset({"wide", "widely", "spread", "apart"})
-HEAD_SURFACES = ("head", "face", "neck", "forehead", "eyes", "mouth", "chin", "crown", "left_ear", "right_ear")
 
 
 @dataclass
@@ -107,7 +108,7 @@ def _read_clause(p: Matcher, text: str, tokens: list[str], mentions: list[Mentio
     if len(bodies) >= 2 and not objs:   # "hands on the knees": a body-body contact states no posture
         p_score = 0.0
     return _Clause(text, tokens, emb, bodies, objs, [m for m in mentions if m.kind == "missing"],
-                   any(t in V.NEGATION or t.endswith("n't") for t in tokens), posture, p_score, facing_of(tokens),
+                   any(map(negates, tokens)), posture, p_score, facing_of(tokens),
                    [m for m in mentions if m.kind == "prop"])
 
 
@@ -390,12 +391,17 @@ def _accept_actions(st: _State, found: TextScore) -> None:
         intent.warnings.append(f"'{clause}' is not understood; nearest known actions: {', '.join(near)}")
 
 
+def _at_head(surface: str) -> bool:
+    """A surface of the head: the head, face and neck, or a region of them (forehead, chin, an ear)."""
+    return family(surface) == "head" or base_name(surface) in HEAD_REGIONS
+
+
 def _pose_score(intent: Intent) -> None:
     """The score the optimiser holds the pose to: the pose phrases' (a walk the words say no more
     of: "walking"), with the posecodes rules ask for ("held wide"; a hand at the head keeps the
     head up); None when nothing is asked of the pose."""
     rules = [(x["id"], x["clause"]) for x in intent.posecodes]
-    if any(c.surface in HEAD_SURFACES and not c.apart for c in intent.self_contacts):
+    if any(_at_head(c.surface) and not c.apart for c in intent.self_contacts):
         rules.append(("head_upright", "(a hand goes to the head, the head stays up)"))
     score = intent.pose_score
     if not intent.pose_phrases and intent.posture == "walking":   # the stride is the posture's only mark
@@ -598,14 +604,19 @@ def _parse(p: Matcher, prompt: str) -> Intent:
     clauses = p.clauses(prompt)
     if not clauses:
         raise InteractError(f"the prompt {prompt!r} has no words: pass a sentence such as 'sitting on the bench'")
-    embs = p.encode([c for c, _, _ in clauses])
     said: dict = {}
-    named = []   # clauses that name a scene object, with the objects they name
-    for (text, tokens, mentions), emb in zip(clauses, embs):
+    resolved, wording = [], []   # each clause with its references filled in, and the words encoded for it
+    for text, tokens, mentions in clauses:
         new = _references(text, tokens, mentions, said)
         if new != text and len(again := p.clauses(new)) == 1:
-            (text, tokens, mentions), emb = again[0], p.encode([new])[0]
+            (text, tokens, mentions), said_as = again[0], new
+        else:
+            said_as = text
         _remember(said, tokens, mentions)
+        resolved.append((text, tokens, mentions))
+        wording.append(said_as)
+    named = []   # clauses that name a scene object, with the objects they name
+    for (text, tokens, mentions), emb in zip(resolved, p.encode(wording)):
         c = _read_clause(p, text, tokens, mentions, emb)
         _note_unfound_support(p, st, c)
         on = {p.s.object_of(m.target) for m in c.objs if preposition(c.tokens, m.start) == "contact"}

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 from interact.body.parts_vocab import COMPOUND, OTHER, SIDED
 from interact.text.language.clauses import Mention
+from interact.text.language.vocab import APART
 from interact.text.language.intent import SelfContact
 
 MOVERS = {"hand", "palm", "fingers", "fingertips", "thumb", "wrist", "forearm", "elbow", "foot", "sole", "heel", "toes",
@@ -39,7 +40,6 @@ TOUCH_VERBS = frozenset("""cover covers covering touch touches touching scratch 
 PLACES = frozenset({"front", "near", "next", "above", "below", "beside", "beyond", "past",
                     "height", "level", "high", "low", "apart"})   # "arms at the height of the shoulders": a level
 LEVELS = frozenset({"level", "height", "high", "low", "width", "wide"})   # "at shoulder level", "the shoulders' height"
-APART = frozenset({"away", "off", "clear"})   # "hands away from the face": kept apart
 OF = frozenset({"of", "the", "his", "her", "their", "my", "your"})
 TOGETHER = frozenset({"together", "clasped", "joined", "interlaced", "interlocked"})
 BOTH_HANDED = frozenset({"covering", "hugging", "cupping", "clasping", "cradling", "holding"})

@@ -109,7 +109,8 @@ PROPS = frozenset({"phone", "cup", "mug", "glass", "bottle", "ball", "book", "ca
 CONTACT_PREPOSITIONS = frozenset({"on", "onto", "upon", "in", "into", "inside", "across", "over", "along",
                                   "atop", "through", "against", "astride"})
 # "the foot lifted off the ground", "hands clear of the table": the body part is kept from the object
-SEPARATING_PREPOSITIONS = frozenset({"off", "away", "clear", "above"})
+APART = frozenset({"away", "off", "clear"})   # "hands away from the face": kept apart
+SEPARATING_PREPOSITIONS = APART | {"above"}
 LOCATIVE_PREPOSITIONS = frozenset({"at", "by", "near", "beside", "next", "front", "behind", "facing", "towards",
                                    "toward", "to", "from", "past", "around", "under", "below", "beneath", "opposite"})
 # "lying face down", "belly up": a trunk part with one of these words says which way the body faces

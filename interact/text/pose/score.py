@@ -24,7 +24,7 @@ import numpy as np
 import torch
 
 from interact.text.pose import posecodes as pc
-from interact.text.words import NEGATION
+from interact.text.words import negates
 
 # concept -> (mapping, default side, phrasings). mapping: a posecode id, or a pattern with {s}
 # (optionally "pattern|both-id": the id used when both sides are meant).
@@ -380,7 +380,7 @@ def _neutral(clause: str) -> tuple[str, str | None, bool]:
             s = SIDE_WORDS[w]
             side = side or instrument or s
             continue
-        if w in NEGATION or w.endswith("n't"):
+        if negates(w):
             negated = True
             continue
         keep.append(w)
