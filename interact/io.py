@@ -137,16 +137,17 @@ class LList(list):
     line: int = 0
 
 
-def read_yaml(path: str | Path, what: str = ""):
+def read_yaml(path: str | Path, what: str = "", text: str | None = None):
     """The YAML file `path` as plain values in LDict / LList (None when empty). A syntax error is
-    one line naming `what` (e.g. "suite"), the file and the line."""
+    one line naming `what` (e.g. "suite"), the file and the line. `text`: the file's text, when
+    the caller has already read it."""
     import yaml
 
     path = Path(path)
     label = f"{what} {path}" if what else str(path)
     loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)   # libyaml's parser where installed
     try:
-        node = yaml.compose(path.read_text(), Loader=loader)
+        node = yaml.compose(path.read_text() if text is None else text, Loader=loader)
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None) or getattr(exc, "context_mark", None)
         line = f" line {mark.line + 1}" if mark is not None else ""

@@ -29,6 +29,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from interact import io
+from interact.checks import KINDS
 from interact.errors import InteractError
 from interact.optim.config import CONFIG_DIR, OptimConfig
 from interact.scene.load import PLACEMENT_KEYS
@@ -41,7 +42,6 @@ _SUITE_KEYS = {"name", "description", "defaults", "prompts", "include", "kind", 
 
 class SuiteUnavailable(InteractError):
     """The suite reads its sentences from a file that is not here."""
-KINDS = ("pose", "motion")   # `kind: motion`: prompts are motions (interact animate), checks interact.motion.checks
 
 
 def suite_names() -> list[str]:
@@ -260,7 +260,7 @@ def _fill_sentences(raw: dict, path: Path) -> None:
 
 def _read(path: Path) -> tuple[dict, str]:
     text = path.read_text()
-    raw = io.read_yaml(path, "suite") or {}
+    raw = io.read_yaml(path, "suite", text) or {}
     if not isinstance(raw, dict) or not isinstance(raw.get("prompts", []), list) or not (
             raw.get("prompts") or raw.get("include")):
         raise InteractError(f"{path}: a suite is a mapping with a non-empty `prompts:` list "
