@@ -8,14 +8,15 @@ their types, and the one validator for both.
 A check is a mapping with a `check:` name and the fields its spec lists; every check accepts
 `note:`. `validate_checks` raises an `InteractError` naming the first bad check: an unknown name, a
 missing or unknown field, a wrong type, or (given a body / scene) a joint, body part or scene part
-that does not exist. Defaults come from `interact.tolerances`; `configs/suites/README.md` documents
-the vocabulary.
+that does not exist; a motion suite's joints are checked against the SMPL joints without a body.
+Defaults come from `interact.tolerances`; `configs/suites/README.md` documents the vocabulary.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from interact.body.skeleton import SMPL_JOINT
 from interact.errors import InteractError
 
 KINDS = ("pose", "motion")
@@ -90,7 +91,8 @@ SPECS = {"pose": POSE, "motion": MOTION}
 def validate_checks(checks, body=None, scene=None, kind: str = "pose") -> None:
     """Raise `InteractError` naming the first bad check of a `kind` suite: unknown name, missing or
     unknown field, a wrong type, or (given `body` / `scene`) a joint, body part or scene part that
-    does not exist."""
+    does not exist. A motion suite's joints are checked against the SMPL body joints when no `body`
+    is given (`interact.body.skeleton.SMPL_JOINT`, what a motion's frames carry)."""
     if not isinstance(checks, list):
         raise InteractError(f"checks must be a list of mappings, got {type(checks).__name__}")
     for k, c in enumerate(checks):
@@ -122,13 +124,18 @@ def _validate(c, k, specs: dict, body, scene) -> None:
         _validate_pose(c, name, where)
     else:
         _validate_motion(c, name, where)
-    if body is not None:
-        joints = set(body.joint_names)
+    if body is not None or specs is MOTION:
+        # a motion's frames carry the SMPL body joints whatever the body, so a motion suite's joints
+        # are known without one
+        joints = set(body.joint_names) if body is not None else set(SMPL_JOINT)
         for f in ("joint", "joints", "above_joint", "below_joint", "points", "hands", "over", "below", "above"):
             if f in c:
                 for j in listed(c[f]):
                     if j not in joints:
-                        raise InteractError(f"{where}: unknown joint {j!r} for body {getattr(body, 'name', '')}")
+                        raise InteractError(f"{where}: unknown joint {j!r} " + (
+                            f"for body {getattr(body, 'name', '')}" if body is not None
+                            else "(joints: pelvis, head, left_wrist, right_knee, ...; interact/body/skeleton.py)"))
+    if body is not None:
         if "body_part" in c:
             for p in listed(c["body_part"]):
                 if p not in body.parts:

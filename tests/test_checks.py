@@ -28,3 +28,25 @@ def test_both_kinds_are_checked_alike():
 def test_a_relation_has_the_same_fields_where_it_can_mean_the_same():
     assert {"body_part", "object_part", "within"} <= set(POSE["relation"].required) | set(POSE["relation"].optional)
     assert {"body_part", "object_part", "within"} <= set(MOTION["relation"].required) | set(MOTION["relation"].optional)
+
+
+def test_a_motion_suite_with_a_misspelt_joint_fails_at_load(tmp_path):
+    """A motion suite's joints are the SMPL joints: a misspelt one is a one-line error naming the check and
+    the joint when the suite loads, not when it runs."""
+    from interact.eval.suite import load_suite
+    from interact.motion.checks import validate_motion_checks
+
+    suite = tmp_path / "m.yaml"
+    suite.write_text("kind: motion\nprompts:\n  - {scene: empty_room, text: sits down, checks: [{check: steps_hold}, "
+                     "{check: lowers, joint: pelvsi, by: 0.3}]}\n")
+    with pytest.raises(InteractError, match=r"prompts\[0\]: check #1 \(lowers\): unknown joint 'pelvsi'") as exc:
+        load_suite(suite)
+    assert "\n" not in str(exc.value)
+    for bad in ({"check": "rises_above", "joint": "head", "over": "hed"}, {"check": "ends", "joint": "head", "below": "tail"},
+                {"check": "hand_peaks", "count": 2, "hands": ["left_wrist", "right_wirst"]}):
+        with pytest.raises(InteractError, match=r"check #0 \(\w+\): unknown joint"):
+            validate_checks([bad], kind="motion")
+        with pytest.raises(InteractError, match=r"check #0 \(\w+\): unknown joint"):
+            validate_motion_checks([bad])
+    validate_checks([{"check": "lowers", "joint": "pelvis", "by": 0.3}], kind="motion")
+    validate_checks([{"check": "height", "joint": "pelvsi", "min": 0.3}])    # a pose suite's joints wait for its body

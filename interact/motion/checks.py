@@ -44,14 +44,10 @@ from interact.motion import metrics
 from interact.motion.keystates import J
 
 
-def validate_motion_checks(checks: list, body=None, scene=None) -> None:
-    """`interact.checks.validate_checks` for a motion suite, with the joints a motion's frames carry."""
-    validate_checks(checks, body, scene, kind="motion")
-    for k, c in enumerate(checks):
-        for key in ("joint", "over", "below", "above"):
-            if key in c and c[key] not in J:
-                raise InteractError(f"check #{k} ({c['check']}): unknown joint {c[key]!r} (joints: pelvis, "
-                                    "head, left_wrist, right_knee, ...)")
+def validate_motion_checks(checks: list) -> None:
+    """`interact.checks.validate_checks` for a motion suite (its joints: the SMPL joints a motion's
+    frames carry)."""
+    validate_checks(checks, kind="motion")
 
 
 def run_motion_checks(checks: list, motion) -> list[dict]:
