@@ -19,9 +19,9 @@ from interact.motion.keystates import J
 from interact.motion.steps import split_steps
 from interact.motion.timeline import Planner, slerp_rotvecs
 from interact.motion.trajectory import TrajectoryConfig, optimise_trajectory
+from interact.tolerances import PENETRATION_MAX
 
 MOTION_FILES = ("motion.npz", "motion.bvh", "motion.glb", "report.json")
-MAX_PENETRATION = 0.02      # metres: no frame may go deeper
 MAX_SKATING = 2.0           # cm/s: mean planted-foot speed
 
 
@@ -194,7 +194,7 @@ def measure(motion: Motion, planner) -> None:
     for r in reports:
         by_step.setdefault(r["step"], []).append(r["holds"])
     m["steps_holding"] = round(float(np.mean([all(v) for v in by_step.values()])), 3) if by_step else 1.0
-    m["max_penetration_ok"] = bool(m["penetration_max_m"] <= MAX_PENETRATION)
+    m["max_penetration_ok"] = bool(m["penetration_max_m"] <= PENETRATION_MAX)
     m["skating_ok"] = bool(m["planted_skating_cm_s"] <= MAX_SKATING)
     motion.metrics = m
     motion.step_reports = reports

@@ -5,7 +5,8 @@ import json
 import numpy as np
 import pytest
 
-from interact.motion.animate import MAX_PENETRATION, animate
+from interact.motion.animate import animate
+from interact.tolerances import PENETRATION_MAX
 
 
 @pytest.fixture(scope="module")
@@ -23,7 +24,7 @@ def test_walk_to_the_bench_and_sit(bench_motion):
     assert any(r["object_part"] == "bench.seat" and r["holds"] for r in on_frame["relations"])
     toward = next(c for c in walk["checks"] if c["text"].startswith("toward"))
     assert toward["value"]["end_distance_m"] < toward["value"]["start_distance_m"]
-    assert m.metrics["penetration_max_m"] <= MAX_PENETRATION
+    assert m.metrics["penetration_max_m"] <= PENETRATION_MAX
     assert m.metrics["planted_skating_cm_s"] < 2.0
     cadence = walk["gait"]["cadence_steps_per_min"]
     assert 70 < cadence < 140                     # a walk, from the leg length (humans: about 100-120)
@@ -59,7 +60,7 @@ def test_rise_walk_a_clockwise_circle_and_lie_down():
     from interact.motion.metrics import lying
 
     assert lying(m.joints[0]) and lying(m.joints[-1]) and not lying(m.joints[len(m.joints) // 2])
-    assert m.metrics["penetration_max_m"] <= MAX_PENETRATION
+    assert m.metrics["penetration_max_m"] <= PENETRATION_MAX
 
 
 def test_motion_suite_checks_on_the_frames(bench_motion):
