@@ -178,7 +178,8 @@ def measure(motion: Motion, planner) -> None:
         sdf = grid(torch.as_tensor(verts)).numpy()
     m = {}
     m.update(metrics.foot_skating(verts, motion.body, planner.fm, motion.fps, motion.planted))
-    pen = metrics.penetration(sdf)
+    deepest = deepest_penetration(sdf)                  # (T,) each frame's deepest penetration
+    pen = metrics.penetration(sdf, deepest)
     m.update({k: v for k, v in pen.items()})
     m["jerk_m_s3"] = metrics.jerk(motion.joints, motion.fps)
     reports = []
@@ -188,7 +189,7 @@ def measure(motion: Motion, planner) -> None:
         rep = step_report(motion, planner, seg)
         sl = slice(seg.start, seg.end)
         rep["metrics"] = metrics.foot_skating(verts[sl], motion.body, planner.fm, motion.fps, motion.planted[sl])
-        rep["metrics"]["penetration_max_m"] = round(float(deepest_penetration(sdf[sl]).max()), 4)
+        rep["metrics"]["penetration_max_m"] = round(float(deepest[sl].max()), 4)
         reports.append(rep)
     by_step = {}
     for r in reports:

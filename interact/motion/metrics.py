@@ -47,10 +47,15 @@ def foot_skating(vertices: np.ndarray, body, fm, fps: int, planted: np.ndarray |
     return out
 
 
-def penetration(sdf: np.ndarray) -> dict:
-    """sdf (T, V) of the body's vertices against the scene."""
-    per_max = measure.deepest_penetration(sdf)
-    per_mean = np.array([measure.penetration(frame)["mean"] for frame in sdf])
+def penetration(sdf: np.ndarray, per_max: np.ndarray | None = None) -> dict:
+    """sdf (T, V) of the body's vertices against the scene; `per_max` (T,), each frame's deepest
+    penetration, where the caller has it (`measure.deepest_penetration(sdf)`)."""
+    depth = measure.penetration_depth(sdf)                                  # (T, V), 0 outside
+    if per_max is None:
+        per_max = depth.max(-1)
+    inside = (np.asarray(sdf) < 0).sum(-1)
+    # each frame's mean depth over its penetrating vertices (0 with none), as `measure.penetration`
+    per_mean = (depth.sum(-1) / np.maximum(inside, 1).astype(depth.dtype)).astype(np.float64)
     return {"penetration_max_m": round(float(per_max.max()), 4), "penetration_frame_max_mean_m": round(float(per_max.mean()), 4),
             "penetration_mean_m": round(float(per_mean.mean()), 5), "worst_frame": int(per_max.argmax()),
             "per_frame_max_m": np.round(per_max, 4).tolist()}

@@ -49,3 +49,20 @@ def test_the_walkable_floor_is_the_roomiest_region():
     assert fm.in_main(np.array([0.0, 0.0]))
     assert not fm.in_main(np.array([3.2, -2.75]))
     assert fm.clearance.max() > 1.2
+
+
+def test_motion_penetration_is_the_per_body_measure_frame_by_frame():
+    """metrics.penetration over (T, V) at once reads what measure.penetration reads on each frame."""
+    from interact import measure
+    from interact.motion.metrics import penetration
+
+    rng = np.random.default_rng(0)
+    for dtype in (np.float32, np.float64):
+        sdf = rng.normal(0.05, 0.03, (12, 500)).astype(dtype)
+        sdf[3] = np.abs(sdf[3]) + 0.01                          # a frame with nothing inside
+        pen = penetration(sdf)
+        per = [measure.penetration(f) for f in sdf]
+        assert pen["per_frame_max_m"] == np.round(np.array([p["max"] for p in per], dtype), 4).tolist()
+        assert pen["penetration_mean_m"] == round(float(np.mean([p["mean"] for p in per])), 5)
+        assert pen["worst_frame"] == int(np.argmax([p["max"] for p in per]))
+        assert pen == penetration(sdf, measure.deepest_penetration(sdf))
