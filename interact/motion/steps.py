@@ -125,12 +125,14 @@ def split_steps(text: str, scene=None) -> list[Step]:
     groups: list[str] = []
     start_state = None
     lead = STARTING.match(re.sub(r"\s+", " ", text.lower().strip()))
-    if lead and find_verbs(lead.group(1)):
-        start_state = find_verbs(lead.group(1))[0][2]
+    lead_verbs = find_verbs(lead.group(1)) if lead else []
+    if lead_verbs:
+        start_state = lead_verbs[0][2]
     for piece in _pieces(text):
         verbs = find_verbs(piece)
-        if groups and not verbs and ELLIPSIS.match(piece) and find_verbs(groups[-1]):
-            a, b, _ = find_verbs(groups[-1])[0]
+        before = find_verbs(groups[-1]) if groups and not verbs and ELLIPSIS.match(piece) else []
+        if before:
+            a, b, _ = before[0]
             groups.append(groups[-1][a:b] + " " + piece)
         elif (verbs or not groups) and not AGAIN.match(piece):
             groups.append(piece)
