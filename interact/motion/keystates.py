@@ -137,14 +137,18 @@ def _wrap(a: float) -> float:
     return (a + math.pi) % (2 * math.pi) - math.pi
 
 
+def both_sides(joints: dict) -> dict:
+    """A pose table written for the left side, for both sides: each `left_` joint as `both_`; the
+    `right_` joints it names (the other arm's) left out."""
+    return {(f"both_{k[5:]}" if k.startswith("left_") else k): v for k, v in joints.items() if not k.startswith("right_")}
+
+
 def table_pose(joints: dict, side: str | None = None) -> np.ndarray:
     """(63,) body_pose from {joint: [x, y, z] degrees}; `both_` sets left and mirrors right; a
     `side` of "right" mirrors the whole table (written for the left); "both": its left joints
     on both sides (the right ones it names are the other arm's, and left out)."""
     if side == "both":
-        both = {(f"both_{k[5:]}" if k.startswith("left_") else k): v for k, v in joints.items()
-                if not k.startswith("right_")}
-        return table_pose(both)
+        return table_pose(both_sides(joints))
     pose = np.zeros((21, 3))
     for key, (x, y, z) in joints.items():
         names = [(key[5:], "left"), (key[5:], "right")] if key.startswith("both_") else [(key, None)]

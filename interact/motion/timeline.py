@@ -12,11 +12,13 @@ from scipy.spatial.transform import Rotation, Slerp
 
 from interact import tolerances
 from interact.motion import gait, path
-from interact.motion.keystates import (POSE_KEYS, J, Kinematics, Optimised, State, anchor, check_pose, feet_xy,
-                                       heading, moved, table_pose)
+from interact.motion.keystates import (POSE_KEYS, J, Kinematics, Optimised, State, anchor, both_sides, check_pose,
+                                       feet_xy, heading, moved, table_pose)
 
 FEET = (("left", "left_ankle", "left_foot"), ("right", "right_ankle", "right_foot"))
 ROOM = 0.5            # metres of free floor around where a motion starts standing (arms and lunges need it)
+# a step's `direction` -> the way its path goes, from the body's facing (radians, + to the left)
+DIRECTION_ANGLE = {"forward": 0.0, "backward": math.pi, "left": math.pi / 2, "right": -math.pi / 2}
 
 
 @dataclass
@@ -242,7 +244,7 @@ class Planner:
             return (start, h) if self.fm.is_free(start[None])[0] else (centre, h)
         if walk is None or walk.goal:
             return centre, h
-        offset = {"backward": math.pi, "left": math.pi / 2, "right": -math.pi / 2}.get(walk.direction, 0.0)
+        offset = DIRECTION_ANGLE.get(walk.direction, 0.0)
         ts = np.arange(0.0, 12.0, self.fm.cell)
         runs = []
         for k in range(8):
@@ -323,7 +325,7 @@ class Planner:
         final_feet, final_h = None, None
         shape = step.shape
         # "walks backwards", "a step to the left": the path goes that way, the body keeps its facing
-        offset = {"backward": math.pi, "left": math.pi / 2, "right": -math.pi / 2}.get(step.direction, 0.0)
+        offset = DIRECTION_ANGLE.get(step.direction, 0.0)
         entry = dict(step.entry)
         if step.direction in ("left", "right"):      # side steps: short, so the feet never cross
             entry["step"] = min(float(entry.get("step", 0.72)), 0.3)
@@ -336,13 +338,14 @@ class Planner:
             if np.linalg.norm(away) < 0.3:       # already there
                 return
             back = math.atan2(away[1], away[0])
-            if abs((back - h0 + math.pi) % (2 * math.pi) - math.pi) > math.radians(100):   # turn round first
-                self.turn(i, step, math.degrees((back - h0 + math.pi) % (2 * math.pi) - math.pi))
+            dh = (back - h0 + math.pi) % (2 * math.pi) - math.pi
+            if abs(dh) > math.radians(100):   # turn round first
+                self.turn(i, step, math.degrees(dh))
                 cur = self.tl.last()
                 h0, xy0 = heading(self.k.joints(cur)), feet_xy(self.k, cur)
             route = path.plan(self.fm, xy0, self.origin)
         elif shape == "circle":
-            sweep = getattr(step, "sweep", 1.0)
+            sweep = step.sweep
             radius = step.distance
             if radius is None and step.strides and sweep < 1:   # "a quarter circle with 4 steps"
                 radius = float(np.clip(distance / (2 * math.pi * sweep), 0.5, 3.0))
@@ -580,9 +583,9 @@ class Planner:
 
     def _travel(self, step) -> np.ndarray | None:
         """(2,) how far a travelling cycle ("jumps forward") moves the body, or None."""
-        if not step.entry.get("travels") or not getattr(step, "direction", None):
+        if not step.entry.get("travels") or not step.direction:
             return None
-        offset = {"forward": 0.0, "backward": math.pi, "left": math.pi / 2, "right": -math.pi / 2}[step.direction]
+        offset = DIRECTION_ANGLE[step.direction]
         h = heading(self.k.joints(self.tl.last())) + offset
         return float(step.entry["travels"]) * np.array([math.cos(h), math.sin(h)], np.float32)
 
@@ -610,7 +613,7 @@ class Planner:
     def turn(self, i: int, step, degrees: float | None = None) -> None:
         cur = self.tl.last()
         h0 = heading(self.k.joints(cur))
-        degrees = degrees if degrees is not None else getattr(step, "degrees", None)
+        degrees = degrees if degrees is not None else step.degrees
         turn = math.pi if degrees is None else math.radians(degrees)
         xy0 = feet_xy(self.k, cur)
         f = np.array([math.cos(h0 + turn), math.sin(h0 + turn)])
@@ -628,8 +631,7 @@ class Planner:
 
 def _joints_named(pose: dict, side: str | None) -> list[str]:
     if side == "both":   # the left joints on both sides (see keystates.table_pose)
-        both = {(f"both_{k[5:]}" if k.startswith("left_") else k): v for k, v in pose.items() if not k.startswith("right_")}
-        return _joints_named(both, None)
+        return _joints_named(both_sides(pose), None)
     out = []
     for key in pose:
         names = [f"left_{key[5:]}", f"right_{key[5:]}"] if key.startswith("both_") else [key]
