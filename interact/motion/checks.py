@@ -121,10 +121,11 @@ def _rises(c, m):
 
 
 def _frame_axes(joints: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The body's horizontal forward and left directions on one frame (unit, (2,) each; `body.facing`)."""
-    left = across(joints, J)[:2]
-    left = left / max(np.linalg.norm(left), 1e-9)
-    return np.array([left[1], -left[0]]), left
+    """The body's horizontal forward and left directions on each frame of `joints` (..., J, 3) (unit,
+    (..., 2) each; `body.facing`)."""
+    left = across(joints, J)[..., :2]
+    left = left / np.maximum(np.linalg.norm(left, axis=-1, keepdims=True), 1e-9)
+    return np.stack([left[..., 1], -left[..., 0]], -1), left
 
 
 def _facing(joints: np.ndarray) -> float:
@@ -157,7 +158,7 @@ def _leans(c, m):
     j = m.joints
     up = j[:, J["neck"]] - j[:, J["pelvis"]]
     up = up / np.linalg.norm(up, axis=1, keepdims=True)
-    fwd = np.stack([_frame_axes(f)[0] for f in j])
+    fwd, _ = _frame_axes(j)
     along = (up[:, :2] * fwd).sum(1) * (1 if c["direction"] == "forward" else -1)
     angle = np.degrees(np.arctan2(along, up[:, 2]))
     best = round(float(angle.max()), 1)
