@@ -19,9 +19,9 @@ from interact.motion.keystates import J
 from interact.motion.steps import split_steps
 from interact.motion.timeline import Planner, slerp_rotvecs
 from interact.motion.trajectory import TrajectoryConfig, optimise_trajectory
+from interact.tolerances import PENETRATION_MAX
 
 MOTION_FILES = ("motion.npz", "motion.bvh", "motion.glb", "report.json")
-MAX_PENETRATION = 0.02      # metres: no frame may go deeper
 MAX_SKATING = 2.0           # cm/s: mean planted-foot speed
 
 
@@ -178,7 +178,8 @@ def measure(motion: Motion, planner) -> None:
         sdf = grid(torch.as_tensor(verts)).numpy()
     m = {}
     m.update(metrics.foot_skating(verts, motion.body, planner.fm, motion.fps, motion.planted))
-    pen = metrics.penetration(sdf)
+    deepest = deepest_penetration(sdf)                  # (T,) each frame's deepest penetration
+    pen = metrics.penetration(sdf, deepest)
     m.update({k: v for k, v in pen.items()})
     m["jerk_m_s3"] = metrics.jerk(motion.joints, motion.fps)
     reports = []
@@ -188,13 +189,13 @@ def measure(motion: Motion, planner) -> None:
         rep = step_report(motion, planner, seg)
         sl = slice(seg.start, seg.end)
         rep["metrics"] = metrics.foot_skating(verts[sl], motion.body, planner.fm, motion.fps, motion.planted[sl])
-        rep["metrics"]["penetration_max_m"] = round(float(deepest_penetration(sdf[sl]).max()), 4)
+        rep["metrics"]["penetration_max_m"] = round(float(deepest[sl].max()), 4)
         reports.append(rep)
     by_step = {}
     for r in reports:
         by_step.setdefault(r["step"], []).append(r["holds"])
     m["steps_holding"] = round(float(np.mean([all(v) for v in by_step.values()])), 3) if by_step else 1.0
-    m["max_penetration_ok"] = bool(m["penetration_max_m"] <= MAX_PENETRATION)
+    m["max_penetration_ok"] = bool(m["penetration_max_m"] <= PENETRATION_MAX)
     m["skating_ok"] = bool(m["planted_skating_cm_s"] <= MAX_SKATING)
     motion.metrics = m
     motion.step_reports = reports

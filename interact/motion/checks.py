@@ -44,14 +44,10 @@ from interact.motion import metrics
 from interact.motion.keystates import J
 
 
-def validate_motion_checks(checks: list, body=None, scene=None) -> None:
-    """`interact.checks.validate_checks` for a motion suite, with the joints a motion's frames carry."""
-    validate_checks(checks, body, scene, kind="motion")
-    for k, c in enumerate(checks):
-        for key in ("joint", "over", "below", "above"):
-            if key in c and c[key] not in J:
-                raise InteractError(f"check #{k} ({c['check']}): unknown joint {c[key]!r} (joints: pelvis, "
-                                    "head, left_wrist, right_knee, ...)")
+def validate_motion_checks(checks: list) -> None:
+    """`interact.checks.validate_checks` for a motion suite (its joints: the SMPL joints a motion's
+    frames carry)."""
+    validate_checks(checks, kind="motion")
 
 
 def run_motion_checks(checks: list, motion) -> list[dict]:
@@ -125,10 +121,11 @@ def _rises(c, m):
 
 
 def _frame_axes(joints: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The body's horizontal forward and left directions on one frame (unit, (2,) each; `body.facing`)."""
-    left = across(joints, J)[:2]
-    left = left / max(np.linalg.norm(left), 1e-9)
-    return np.array([left[1], -left[0]]), left
+    """The body's horizontal forward and left directions on each frame of `joints` (..., J, 3) (unit,
+    (..., 2) each; `body.facing`)."""
+    left = across(joints, J)[..., :2]
+    left = left / np.maximum(np.linalg.norm(left, axis=-1, keepdims=True), 1e-9)
+    return np.stack([left[..., 1], -left[..., 0]], -1), left
 
 
 def _facing(joints: np.ndarray) -> float:
@@ -161,7 +158,7 @@ def _leans(c, m):
     j = m.joints
     up = j[:, J["neck"]] - j[:, J["pelvis"]]
     up = up / np.linalg.norm(up, axis=1, keepdims=True)
-    fwd = np.stack([_frame_axes(f)[0] for f in j])
+    fwd, _ = _frame_axes(j)
     along = (up[:, :2] * fwd).sum(1) * (1 if c["direction"] == "forward" else -1)
     angle = np.degrees(np.arctan2(along, up[:, 2]))
     best = round(float(angle.max()), 1)
