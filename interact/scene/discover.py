@@ -147,8 +147,9 @@ def discover(mesh: trimesh.Trimesh, walk_in: bool, floor: float | None = None) -
     when the user says (the surfaces there are the floor)."""
     out = Discovery(walk_in=walk_in)
     normals = mesh.face_normals
-    patches = _support_patches(mesh, normals)
-    bottoms = _piece_bottoms(mesh)
+    o3d_scene = _raycaster(mesh)
+    patches = _support_patches(mesh, normals, o3d_scene)
+    bottoms = _piece_bottoms(mesh, o3d_scene)
     f = _floor_patch(mesh, patches, bottoms, walk_in)
     if floor is not None:
         out.floor = out.ground = floor
@@ -162,7 +163,6 @@ def discover(mesh: trimesh.Trimesh, walk_in: bool, floor: float | None = None) -
     patches = _join_cushions(patches, floor_z, bottoms)
     taken = np.zeros(len(mesh.faces), bool)
     _classify(patches, floor_z)
-    o3d_scene = _raycaster(mesh)
     found = []   # (class, patch, (backrest, armrests, facing) or None)
     for p in sorted((p for p in patches if p.cls), key=lambda p: -p.area):
         around = None
@@ -279,7 +279,7 @@ def discover(mesh: trimesh.Trimesh, walk_in: bool, floor: float | None = None) -
 
 
 # ---------------------------------------------------------------------- the floor
-def _piece_bottoms(mesh) -> dict:
+def _piece_bottoms(mesh, scene) -> dict:
     """Each connected piece's lowest point and what lies right below it: {'z', 'below' (the face a
     ray cast down from that point hits first, -1 for none), 'gap' (how far down), 'area' (the
     piece's xy extent, m^2), 'piece' (per face)}."""
@@ -304,7 +304,7 @@ def _piece_bottoms(mesh) -> dict:
     # down from just above each lowest point: the first face of another piece met (a floor the
     # piece's bottom lies on is met where its own bottom is)
     rays = np.concatenate([points + [0.0, 0.0, 0.01], np.tile([0.0, 0.0, -1.0], (count, 1))], 1)
-    hits = _raycaster(mesh).list_intersections(o3d.core.Tensor(rays.astype(np.float32)))
+    hits = scene.list_intersections(o3d.core.Tensor(rays.astype(np.float32)))
     ray = hits["ray_ids"].numpy().astype(np.int64)
     t = hits["t_hit"].numpy().astype(float) - 0.01
     prim = hits["primitive_ids"].numpy().astype(np.int64)
@@ -370,8 +370,9 @@ def _raycaster(mesh):
     return scene
 
 
-def _support_patches(mesh, normals) -> list[Patch]:
-    """Near-horizontal surfaces with free space above, grouped into patches by height and adjacency."""
+def _support_patches(mesh, normals, scene) -> list[Patch]:
+    """Near-horizontal surfaces with free space above, grouped into patches by height and adjacency
+    (`scene`: `_raycaster(mesh)`)."""
     import open3d as o3d
     from scipy import ndimage
 
@@ -383,7 +384,6 @@ def _support_patches(mesh, normals) -> list[Patch]:
     sub = trimesh.Trimesh(mesh.vertices, mesh.faces[hz], process=False)
     pts, fidx = surface_points(sub, CELL * 0.7)
     fidx = hz[fidx]
-    scene = _raycaster(mesh)
     rays = np.concatenate([pts + [0.0, 0.0, 0.004], np.tile([0.0, 0.0, 1.0], (len(pts), 1))], 1).astype(np.float32)
     up = np.empty(len(pts), np.float32)
     crossings = np.zeros(len(pts), np.int64)
