@@ -21,17 +21,7 @@ def preview(result, out_path, size=(560, 480)) -> Path:
     from interact.viz.render import render_views
 
     requested = {r["object_part"] for r in result.best["relations"]}
-    lo, hi = result.vertices.min(0) - 1.0, result.vertices.max(0) + 1.0
-    meshes = []
-    for obj in result.scene.objects:
-        if obj.type == "wall":  # walls would hide the body from most cameras
-            continue
-        for name, mesh in obj.parts.items():
-            if obj.type == "floor":
-                mesh = _floor_patch(result.vertices, result.scene.floor_height)
-            elif np.any(mesh.bounds[0] > hi) or np.any(mesh.bounds[1] < lo):
-                continue  # far from the body
-            meshes.append((mesh, PART_RGB if name in requested else SCENE_RGB))
+    meshes = scene_meshes(result.scene, result.vertices, requested)
     body = trimesh.Trimesh(result.vertices, result.body.faces, process=False)
     meshes.append((body, BODY_RGB))
     lo, hi = result.vertices.min(0), result.vertices.max(0)
@@ -40,6 +30,24 @@ def preview(result, out_path, size=(560, 480)) -> Path:
     views = clear_views(result.scene, result.vertices, body_azimuth(result.joints))
     cut = room_cut(result.scene, target, result.vertices[:: max(1, len(result.vertices) // 300)])
     return render_views(meshes, out_path, views=views, size=size, target=target, cut=cut)
+
+
+def scene_meshes(scene, vertices: np.ndarray, requested=()) -> list[tuple]:
+    """(mesh, colour) of the scene around body `vertices` (N,3): walls left out (they would hide
+    the body from most cameras), the floor as a patch under the body, parts more than 1 m beyond
+    the body's bounds left out, the parts in `requested` coloured."""
+    lo, hi = vertices.min(0) - 1.0, vertices.max(0) + 1.0
+    meshes = []
+    for obj in scene.objects:
+        if obj.type == "wall":
+            continue
+        for name, mesh in obj.parts.items():
+            if obj.type == "floor":
+                mesh = _floor_patch(vertices, scene.floor_height)
+            elif np.any(mesh.bounds[0] > hi) or np.any(mesh.bounds[1] < lo):
+                continue  # far from the body
+            meshes.append((mesh, PART_RGB if name in requested else SCENE_RGB))
+    return meshes
 
 
 def room_cut(scene, focus, points) -> dict | None:

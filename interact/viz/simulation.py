@@ -25,7 +25,7 @@ def draw_simulation(sim, scene, body, out: Path, size=(300, 280)) -> None:
     r = sim.report
     verdict = "stable" if r["stable"] else ("fell" if r["fell"] else "moved")
     w, h = frames[0].size
-    strip = Image.new("RGB", (size[0] * len(picks), 2 * h // 1 + 22), (255, 255, 255))
+    strip = Image.new("RGB", (size[0] * len(picks), 2 * h + 22), (255, 255, 255))
     pen = ImageDraw.Draw(strip)
     for k, i in enumerate(picks):
         both = frames[i]
@@ -48,25 +48,14 @@ def _render_frames(sim, scene, body, size, step: int):
     import trimesh
     from PIL import Image
 
-    from interact.viz.preview import BODY_RGB, SCENE_RGB, body_azimuth, clear_views
+    from interact.viz.preview import BODY_RGB, body_azimuth, clear_views, scene_meshes
     from interact.viz.render import render_views
 
     allv = sim.vertices.reshape(-1, 3)
     lo, hi = allv.min(0), allv.max(0)
     target = np.stack([lo - 0.2, hi + 0.2])
     views = clear_views(scene, sim.vertices[0], body_azimuth(sim.joints[0]), n=2)
-    statics = []
-    for obj in scene.objects:
-        if obj.type == "wall":          # walls hide the body from most cameras
-            continue
-        for mesh in obj.parts.values():
-            if obj.type == "floor":
-                c = allv.mean(0)
-                mesh = trimesh.creation.box(extents=(3.0, 3.0, 0.02))
-                mesh.apply_translation((c[0], c[1], scene.floor_height - 0.01))
-            elif np.any(mesh.bounds[0] > hi + 1.0) or np.any(mesh.bounds[1] < lo - 1.0):
-                continue
-            statics.append((mesh, SCENE_RGB))
+    statics = scene_meshes(scene, allv)
     images = []
     with tempfile.TemporaryDirectory() as tmp:
         for i in range(0, len(sim.vertices), step):
