@@ -7,6 +7,7 @@ from __future__ import annotations
 import base64
 import io
 import json
+import os
 import struct
 from pathlib import Path
 
@@ -27,6 +28,13 @@ _WIDTH = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT2": 4, "MAT3": 9, "M
 
 def read_gltf(path: Path, context: str) -> tuple[dict, list[bytes]]:
     """(the glTF JSON, its buffers' bytes) of a .glb or .gltf file."""
+    _, doc, buffers = _read(path, context)
+    return doc, _fetch(path, buffers)
+
+
+def _read(path: Path, context: str) -> tuple[bytes, dict, list]:
+    """(the file's bytes, its glTF JSON, its buffers): each buffer's bytes, or the path of the
+    buffer file beside it, there but not read yet (`_fetch` reads it)."""
     data = path.read_bytes()
     if path.suffix.lower() == ".glb" or data[:4] == b"glTF":
         magic, _, length = struct.unpack_from("<III", data, 0)
@@ -53,12 +61,17 @@ def read_gltf(path: Path, context: str) -> tuple[dict, list[bytes]]:
         elif uri.startswith("data:"):
             buffers.append(base64.b64decode(uri.split(",", 1)[1]))
         elif (path.parent / uri).is_file():
-            buffers.append((path.parent / uri).read_bytes())
+            buffers.append(path.parent / uri)
         elif b.get("extensions", {}).get("EXT_meshopt_compression", {}).get("fallback"):
             buffers.append(b"")          # a fallback buffer: the compressed views stand for it
         else:
             raise InteractError(f"{context}: {path.name} needs its buffer file {uri!r} next to it; copy it there")
-    return doc, buffers
+    return data, doc, buffers
+
+
+def _fetch(path: Path, buffers: list) -> list[bytes]:
+    """`buffers` of `_read` with the buffer files read."""
+    return [b.read_bytes() if isinstance(b, Path) else b for b in buffers]
 
 
 def check_extensions(doc: dict, path: Path, context: str) -> None:
@@ -164,13 +177,17 @@ def _accessor(doc: dict, buf: bytearray, acc: dict) -> np.ndarray:
     return rows[:, :_SIZES[ct] * width].copy().view(dtype[ct]).reshape(count, width).astype(np.float64)
 
 
-def open_gltf(path: Path, context: str):
-    """A file object trimesh can load for `path`: the file itself, or its decoded GLB."""
-    doc, buffers = read_gltf(path, context)
+def open_gltf(path: Path, context: str) -> dict:
+    """The arguments of `trimesh.load` for `path`, the file read once: its own bytes (with a
+    resolver for the buffer and texture files beside it), or its decoded GLB."""
+    data, doc, buffers = _read(path, context)
     check_extensions(doc, path, context)
     if not needs_decoding(doc) and not _quantized(doc):
-        return None
-    return io.BytesIO(plain_glb(doc, buffers, context))
+        from trimesh.resolvers import FilePathResolver
+
+        return dict(file_obj=io.BytesIO(data), file_type=path.suffix.lower()[1:],
+                    resolver=FilePathResolver(os.path.abspath(os.path.expanduser(str(path)))))
+    return dict(file_obj=io.BytesIO(plain_glb(doc, _fetch(path, buffers), context)), file_type="glb")
 
 
 def _quantized(doc: dict) -> bool:

@@ -48,13 +48,12 @@ def check_mesh_path(path: Path, context: str) -> Path:
 
 
 def _load(path: Path, context: str, force: str):
-    """trimesh's load, with web glTF (meshopt-compressed, quantized) decoded first."""
+    """trimesh's load, with web glTF (meshopt-compressed, quantized) decoded first; a glTF file is
+    read once (trimesh gets the bytes already read)."""
     if path.suffix.lower() in (".glb", ".gltf"):
         from interact.scene.gltf import open_gltf
 
-        plain = open_gltf(path, context)
-        if plain is not None:
-            return trimesh.load(plain, file_type="glb", force="scene")
+        return trimesh.load(**open_gltf(path, context), force=force, process=True)
     return trimesh.load(str(path), force=force, process=True)
 
 
