@@ -150,7 +150,7 @@ def discover(mesh: trimesh.Trimesh, walk_in: bool, floor: float | None = None) -
     o3d_scene = _raycaster(mesh)
     patches = _support_patches(mesh, normals, o3d_scene)
     bottoms = _piece_bottoms(mesh, o3d_scene)
-    f = _floor_patch(mesh, patches, bottoms, walk_in)
+    f = _floor_patch(mesh, patches, bottoms, walk_in) if floor is None else None   # a given floor is taken as is
     if floor is not None:
         out.floor = out.ground = floor
         patches = [p for p in patches if abs(p.z - floor) > 0.03]
