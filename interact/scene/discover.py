@@ -421,11 +421,7 @@ def _support_patches(mesh, normals, scene) -> list[Patch]:
         if area < MIN_AREA:
             continue
         xy = (cells + 0.5) * CELL + lo[:2]
-        centre = xy.mean(0)
-        axes = _rectangle_axes(xy)
-        proj = (xy - centre) @ axes.T
-        half = (proj.max(0) - proj.min(0)) / 2 + CELL / 2
-        centre = centre + axes.T @ ((proj.max(0) + proj.min(0)) / 2)
+        centre, axes, half = _rectangle(xy)
         faces, n = np.unique(fidx[idx], return_counts=True)
         faces = faces[n * 2 >= total[faces]]   # a face most of whose samples lie elsewhere is another patch's
         patches.append(Patch(faces, float(np.median(height)), area, centre, axes, half, float(np.median(room)),
@@ -444,8 +440,7 @@ def _join_cushions(patches: list[Patch], floor_z: float, bottoms: dict) -> list[
         return {own} | ({piece[below]} if below >= 0 and bottoms["gap"][own] <= 0.05 else set())
 
     def seatlike(p):
-        return (SIT[0] <= p.z - floor_z <= SIT[1] and p.clearance >= SIT_ROOM and 2 * p.half[1] >= 0.28
-                and p.cells is not None)
+        return SIT[0] <= p.z - floor_z <= SIT[1] and p.clearance >= SIT_ROOM and 2 * p.half[1] >= 0.28
     out = list(patches)
     joined = True
     while joined:
@@ -474,15 +469,21 @@ def _gap(a: Patch, b: Patch) -> float:
 
 def _joined(a: Patch, b: Patch) -> Patch:
     xy = np.concatenate([a.cells, b.cells])
-    axes = _rectangle_axes(xy)
-    centre = xy.mean(0)
-    proj = (xy - centre) @ axes.T
-    half = (proj.max(0) - proj.min(0)) / 2 + CELL / 2
-    centre = centre + axes.T @ ((proj.max(0) + proj.min(0)) / 2)
+    centre, axes, half = _rectangle(xy)
     # the gaps between cushions count as seat: the area is the rectangle's, less what is not near a cell
     return Patch(np.concatenate([a.faces, b.faces]), (a.z * a.area + b.z * b.area) / (a.area + b.area),
                  max(a.area + b.area, 0.4 * 4 * half[0] * half[1]), centre, axes, half,
                  min(a.clearance, b.clearance), cells=xy)
+
+
+def _rectangle(xy: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(centre, axes, half extents) of the smallest rectangle around the map cells centred at `xy`
+    (each cell counted whole); `axes` as `_rectangle_axes`."""
+    centre = xy.mean(0)
+    axes = _rectangle_axes(xy)
+    proj = (xy - centre) @ axes.T
+    half = (proj.max(0) - proj.min(0)) / 2 + CELL / 2
+    return centre + axes.T @ ((proj.max(0) + proj.min(0)) / 2), axes, half
 
 
 def _rectangle_axes(xy: np.ndarray) -> np.ndarray:
