@@ -281,8 +281,8 @@ def discover(mesh: trimesh.Trimesh, walk_in: bool, floor: float | None = None) -
 # ---------------------------------------------------------------------- the floor
 def _piece_bottoms(mesh, scene) -> dict:
     """Each connected piece's lowest point and what lies right below it: {'z', 'below' (the face a
-    ray cast down from that point hits first, -1 for none), 'gap' (how far down), 'area' (the
-    piece's xy extent, m^2), 'piece' (per face)}."""
+    ray cast down from that point hits first, -1 for none), 'gap' (how far down), 'lo' and 'hi'
+    (the piece's xy bounds), 'piece' (per face: its piece)}; `scene`: `_raycaster(mesh)`."""
     import open3d as o3d
     from scipy.sparse import coo_matrix
     from scipy.sparse.csgraph import connected_components
