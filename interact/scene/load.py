@@ -77,13 +77,12 @@ def mesh_parts(path, up=None, scale=None, on_floor=None, floor=None) -> ScenePar
     stem = re.sub(r"[^A-Za-z0-9_\-]", "_", path.stem) or "mesh"
     if stem[0].isdigit():
         stem = f"mesh_{stem}"
+    options = {k: v for k, v in zip(PLACEMENT_KEYS, (up, scale, on_floor, floor)) if v is not None}
     obj = LDict(name=stem, mesh=str(path.resolve()))
-    for k, v in zip(PLACEMENT_KEYS, (up, scale, on_floor, floor)):
-        if v is not None:
-            obj[k] = v
+    obj.update(options)
     spec = LDict(objects=[obj])
     parts = spec_parts(spec, path, name=stem, floor_at_mesh_bottom=True)
-    parts.options = {k: v for k, v in zip(PLACEMENT_KEYS, (up, scale, on_floor, floor)) if v is not None}
+    parts.options = options
     return parts
 
 
