@@ -132,7 +132,7 @@ def guess_scale(mesh: trimesh.Trimesh, name: str) -> tuple[float, str]:
     what = "long" if kind[3] else "tall"
     if not REDUCED[0] <= factor <= REDUCED[1] or kind[0] == "room":
         return 1.0, (f"{value:.3g} units {what}: no unit makes it a {kind[0]}'s size ({lo:g}-{hi:g} m {what}); "
-                     "kept as metres (give --scale F / `scale: F`)")
+                     "kept as metres (give `scale: F`)")
     nice = round(factor * 2) / 2
     return nice, (f"{value:.3g} units {what}: no unit makes it a {kind[0]}'s size ({lo:g}-{hi:g} m {what}), "
                   f"so it is a model at reduced size: scaled by {nice:g} to that size")
