@@ -147,9 +147,10 @@ def discover(mesh: trimesh.Trimesh, walk_in: bool, floor: float | None = None) -
     when the user says (the surfaces there are the floor)."""
     out = Discovery(walk_in=walk_in)
     normals = mesh.face_normals
-    patches = _support_patches(mesh, normals)
-    bottoms = _piece_bottoms(mesh)
-    f = _floor_patch(mesh, patches, bottoms, walk_in)
+    o3d_scene = _raycaster(mesh)
+    patches = _support_patches(mesh, normals, o3d_scene)
+    bottoms = _piece_bottoms(mesh, o3d_scene)
+    f = _floor_patch(mesh, patches, bottoms, walk_in) if floor is None else None   # a given floor is taken as is
     if floor is not None:
         out.floor = out.ground = floor
         patches = [p for p in patches if abs(p.z - floor) > 0.03]
@@ -162,7 +163,6 @@ def discover(mesh: trimesh.Trimesh, walk_in: bool, floor: float | None = None) -
     patches = _join_cushions(patches, floor_z, bottoms)
     taken = np.zeros(len(mesh.faces), bool)
     _classify(patches, floor_z)
-    o3d_scene = _raycaster(mesh)
     found = []   # (class, patch, (backrest, armrests, facing) or None)
     for p in sorted((p for p in patches if p.cls), key=lambda p: -p.area):
         around = None
@@ -279,10 +279,10 @@ def discover(mesh: trimesh.Trimesh, walk_in: bool, floor: float | None = None) -
 
 
 # ---------------------------------------------------------------------- the floor
-def _piece_bottoms(mesh) -> dict:
+def _piece_bottoms(mesh, scene) -> dict:
     """Each connected piece's lowest point and what lies right below it: {'z', 'below' (the face a
-    ray cast down from that point hits first, -1 for none), 'gap' (how far down), 'area' (the
-    piece's xy extent, m^2), 'piece' (per face)}."""
+    ray cast down from that point hits first, -1 for none), 'gap' (how far down), 'lo' and 'hi'
+    (the piece's xy bounds), 'piece' (per face: its piece)}; `scene`: `_raycaster(mesh)`."""
     import open3d as o3d
     from scipy.sparse import coo_matrix
     from scipy.sparse.csgraph import connected_components
@@ -304,7 +304,7 @@ def _piece_bottoms(mesh) -> dict:
     # down from just above each lowest point: the first face of another piece met (a floor the
     # piece's bottom lies on is met where its own bottom is)
     rays = np.concatenate([points + [0.0, 0.0, 0.01], np.tile([0.0, 0.0, -1.0], (count, 1))], 1)
-    hits = _raycaster(mesh).list_intersections(o3d.core.Tensor(rays.astype(np.float32)))
+    hits = scene.list_intersections(o3d.core.Tensor(rays.astype(np.float32)))
     ray = hits["ray_ids"].numpy().astype(np.int64)
     t = hits["t_hit"].numpy().astype(float) - 0.01
     prim = hits["primitive_ids"].numpy().astype(np.int64)
@@ -370,8 +370,9 @@ def _raycaster(mesh):
     return scene
 
 
-def _support_patches(mesh, normals) -> list[Patch]:
-    """Near-horizontal surfaces with free space above, grouped into patches by height and adjacency."""
+def _support_patches(mesh, normals, scene) -> list[Patch]:
+    """Near-horizontal surfaces with free space above, grouped into patches by height and adjacency
+    (`scene`: `_raycaster(mesh)`)."""
     import open3d as o3d
     from scipy import ndimage
 
@@ -383,7 +384,6 @@ def _support_patches(mesh, normals) -> list[Patch]:
     sub = trimesh.Trimesh(mesh.vertices, mesh.faces[hz], process=False)
     pts, fidx = surface_points(sub, CELL * 0.7)
     fidx = hz[fidx]
-    scene = _raycaster(mesh)
     rays = np.concatenate([pts + [0.0, 0.0, 0.004], np.tile([0.0, 0.0, 1.0], (len(pts), 1))], 1).astype(np.float32)
     up = np.empty(len(pts), np.float32)
     crossings = np.zeros(len(pts), np.int64)
@@ -421,11 +421,7 @@ def _support_patches(mesh, normals) -> list[Patch]:
         if area < MIN_AREA:
             continue
         xy = (cells + 0.5) * CELL + lo[:2]
-        centre = xy.mean(0)
-        axes = _rectangle_axes(xy)
-        proj = (xy - centre) @ axes.T
-        half = (proj.max(0) - proj.min(0)) / 2 + CELL / 2
-        centre = centre + axes.T @ ((proj.max(0) + proj.min(0)) / 2)
+        centre, axes, half = _rectangle(xy)
         faces, n = np.unique(fidx[idx], return_counts=True)
         faces = faces[n * 2 >= total[faces]]   # a face most of whose samples lie elsewhere is another patch's
         patches.append(Patch(faces, float(np.median(height)), area, centre, axes, half, float(np.median(room)),
@@ -444,8 +440,7 @@ def _join_cushions(patches: list[Patch], floor_z: float, bottoms: dict) -> list[
         return {own} | ({piece[below]} if below >= 0 and bottoms["gap"][own] <= 0.05 else set())
 
     def seatlike(p):
-        return (SIT[0] <= p.z - floor_z <= SIT[1] and p.clearance >= SIT_ROOM and 2 * p.half[1] >= 0.28
-                and p.cells is not None)
+        return SIT[0] <= p.z - floor_z <= SIT[1] and p.clearance >= SIT_ROOM and 2 * p.half[1] >= 0.28
     out = list(patches)
     joined = True
     while joined:
@@ -474,15 +469,21 @@ def _gap(a: Patch, b: Patch) -> float:
 
 def _joined(a: Patch, b: Patch) -> Patch:
     xy = np.concatenate([a.cells, b.cells])
-    axes = _rectangle_axes(xy)
-    centre = xy.mean(0)
-    proj = (xy - centre) @ axes.T
-    half = (proj.max(0) - proj.min(0)) / 2 + CELL / 2
-    centre = centre + axes.T @ ((proj.max(0) + proj.min(0)) / 2)
+    centre, axes, half = _rectangle(xy)
     # the gaps between cushions count as seat: the area is the rectangle's, less what is not near a cell
     return Patch(np.concatenate([a.faces, b.faces]), (a.z * a.area + b.z * b.area) / (a.area + b.area),
                  max(a.area + b.area, 0.4 * 4 * half[0] * half[1]), centre, axes, half,
                  min(a.clearance, b.clearance), cells=xy)
+
+
+def _rectangle(xy: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(centre, axes, half extents) of the smallest rectangle around the map cells centred at `xy`
+    (each cell counted whole); `axes` as `_rectangle_axes`."""
+    centre = xy.mean(0)
+    axes = _rectangle_axes(xy)
+    proj = (xy - centre) @ axes.T
+    half = (proj.max(0) - proj.min(0)) / 2 + CELL / 2
+    return centre + axes.T @ ((proj.max(0) + proj.min(0)) / 2), axes, half
 
 
 def _rectangle_axes(xy: np.ndarray) -> np.ndarray:
