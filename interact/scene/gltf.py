@@ -26,12 +26,6 @@ _SIZES = {5120: 1, 5121: 1, 5122: 2, 5123: 2, 5125: 4, 5126: 4}
 _WIDTH = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT2": 4, "MAT3": 9, "MAT4": 16}
 
 
-def read_gltf(path: Path, context: str) -> tuple[dict, list[bytes]]:
-    """(the glTF JSON, its buffers' bytes) of a .glb or .gltf file."""
-    _, doc, buffers = _read(path, context)
-    return doc, _fetch(path, buffers)
-
-
 def _read(path: Path, context: str) -> tuple[bytes, dict, list]:
     """(the file's bytes, its glTF JSON, its buffers): each buffer's bytes, or the path of the
     buffer file beside it, there but not read yet (`_fetch` reads it)."""
