@@ -4,15 +4,18 @@ same run (200 Adam iterations of smplx's SMPL at batch 32 on a toy loss), plus t
     .venv/bin/python benchmarks/optimise.py [--config default] [--rounds 3] [--device cpu|cuda] [--no-cli]
 
 Reference and core alternate for `--rounds` rounds, so load from other processes hits both; the
-ratio is printed best against best and per round (the spread). On the CPU the time each used of
-the processor (`time.process_time`, both at one thread) is printed too: on a shared machine it
-moves far less than the wall time. On a GPU both run there. The goal: core <= 0.25x
-the reference on a 2-core CPU; the whole CLI call under 5 s.
+ratio is printed best against best and per round (the spread). On a CPU with two cores the core
+runs in two processes (the joint and pose terms on the second core, `processes: 2`) and the
+reference at its faster thread count, so both may use the machine; the core in one process is
+timed beside them. When the reference runs fastest on one thread (a busy machine) the processor
+time each used is printed too: it moves far less than the wall time there. On a GPU both run
+there. The goal: core <= 0.25x the reference on a 2-core CPU; the whole CLI call under 5 s.
 """
 
 from __future__ import annotations
 
 import argparse
+import resource
 import subprocess
 import sys
 import tempfile
@@ -60,17 +63,23 @@ def reference_seconds(device="cpu", iters: int = 200, batch: int = 32) -> tuple[
     return time.perf_counter() - t0, time.process_time() - c0
 
 
-def core_seconds(config: str, device: str, body) -> tuple[float, float, object]:
+def core_seconds(config, device: str, body) -> tuple[float, float, object]:
     """Wall seconds of the optimisation stages, processor seconds of the whole `optimise` call
-    (stages, setup and verification: an upper bound), and the result."""
+    (stages, setup and verification, and the second process's: an upper bound), and the result."""
     from interact.optim.run import optimise
 
     _sync(device)
-    t0, c0 = time.perf_counter(), time.process_time()
+    t0, c0 = time.perf_counter(), _processor()
     result = optimise(PROMPT, "piano_room", body=body, config=config, device=device)
     _sync(device)
     stages = sum(v for k, v in result.timings.items() if k.startswith("stage_"))
-    return stages, time.process_time() - c0, result
+    return stages, _processor() - c0, result
+
+
+def _processor() -> float:
+    """Processor seconds of this process and of its children that have ended (the joint terms' process)."""
+    children = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return time.process_time() + children.ru_utime + children.ru_stime
 
 
 def main(argv=None):
@@ -81,6 +90,7 @@ def main(argv=None):
     ap.add_argument("--no-cli", action="store_true", help="skip the CLI wall-time run")
     args = ap.parse_args(argv)
     from interact.body import BodyModel
+    from interact.optim.config import OptimConfig
     from interact.optim.run import optimise
 
     cpu = torch.device(args.device).type == "cpu"
@@ -88,7 +98,9 @@ def main(argv=None):
     optimise(PROMPT, "piano_room", body=body, config=args.config, device=args.device)   # warm caches
     threads = torch.get_num_threads()
     counts = sorted({threads, 1}) if cpu else [threads]
-    refs, cores, first = [], [], {}
+    one = OptimConfig.load(args.config)
+    one.processes = 1
+    refs, cores, ones, first = [], [], [], {}
     for r in range(args.rounds):
         if r == 0:   # the reference at its best thread count (on a busy 2-core machine one thread can be faster)
             for n in counts:
@@ -102,6 +114,7 @@ def main(argv=None):
         torch.set_num_threads(threads)
         *times, result = core_seconds(args.config, args.device, body)
         cores.append(times)
+        ones.append(core_seconds(one, args.device, body)[0])
     ref, core = min(w for w, _ in refs), min(w for w, _ in cores)
     per_round = sorted(c[0] / f[0] for c, f in zip(cores, refs))
     best = result.best
@@ -115,9 +128,12 @@ def main(argv=None):
           + ", ".join(f"{s['stage']} {s['seconds']:.2f}s" for s in result.stages))
     print(f"ratio core/reference: {core / ref:.2f} best against best; per round {per_round[0]:.2f}-{per_round[-1]:.2f}"
           f"  (goal <= 0.25)")
+    print(f"the same core in one process (processes: 1): " + ", ".join(f"{w:.2f}" for w in ones)
+          + f" s; best {min(ones):.2f} s, ratio {min(ones) / ref:.2f}")
     if cpu and n_best == 1:
         cref, ccore = min(c for _, c in refs), min(c for _, c in cores)
-        print(f"processor time: reference {cref:.2f} s, the whole optimise call {ccore:.2f} s, ratio {ccore / cref:.2f}")
+        print(f"processor time: reference {cref:.2f} s, the whole optimise call (both processes) {ccore:.2f} s, "
+              f"ratio {ccore / cref:.2f}")
     print(f"result: checks {best['checks_passed']}/{best['checks_total']}, non-collision {best['non_collision']:.3f}, "
           f"contact accuracy {best['requested_contact_accuracy']:.2f}")
     if not args.no_cli:

@@ -8,6 +8,7 @@ top_k: 3
 seed: 0
 penetration_margin: 0.004
 threads: 1            # torch CPU threads while solving; the many small ops run fastest on one
+processes: 2          # the joint and pose terms on a second core (Linux CPU); the same bodies as 1
 alignment_copies: 2   # noisy copies the wordless pose encoder is averaged over (per iteration)
 stages:
   - {name: place, iters: 40, lr: 0.04, vertices: 600, params: [transl, orient, body_pose]}

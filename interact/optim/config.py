@@ -49,6 +49,8 @@ class OptimConfig:
     seed: int = 0
     penetration_margin: float = 0.004   # keep vertices this far outside surfaces
     threads: int = 1                    # torch CPU threads while solving (small ops: 1 is fastest here)
+    processes: int = 2                  # 2: the joint and pose terms in a second process, on a second core
+                                        # (Linux CPU; `interact.optim.joint_terms`); 1: all in this one
     alignment_copies: int = 2           # noisy copies the pose encoder's score is averaged over
     physics: bool = False               # re-rank the final candidates by a MuJoCo stability check (interact.physics)
     stages: list[Stage] = field(default_factory=lambda: [

@@ -104,7 +104,7 @@ def lookup(queries: list) -> list[torch.Tensor]:
 
 
 class Objective:
-    """Evaluates the terms for one stage's vertex subset."""
+    """Evaluates the terms for one stage's vertex subset (a term of weight 0 is not computed)."""
 
     def __init__(self, problem, config, vertex_ids: np.ndarray | None):
         self.p = problem
@@ -191,10 +191,11 @@ class Objective:
         return torch.as_tensor(np.stack([np.pad(g, (0, m - len(g)), mode="edge") for g in groups]), device=dev)
 
     def terms(self, verts: torch.Tensor, joints: torch.Tensor, params: dict, seed_pose: torch.Tensor,
-              relaxed_hands: torch.Tensor | None) -> dict[str, torch.Tensor]:
+              relaxed_hands: torch.Tensor | None, with_joint_terms: bool = True) -> dict[str, torch.Tensor]:
+        """Every term, or without `joint_terms` (computed by the second process)."""
         B = verts.shape[0]
         zero = verts.new_zeros(B)
-        d_scene = self.p.scene_grid(verts)                                   # (B, n)
+        d_scene = self.p.scene_grid(verts, sparse_grad=True)   # (B, n): read near surfaces and at the closest
         terms = {"penetration": torch.relu(self.margin - d_scene).sum(1) / verts.shape[1] * 100.0}
         contact, on_surface = zero, zero
         options = {}   # group -> option -> (B,) cost: one option of each group touches, the cheapest
@@ -267,22 +268,29 @@ class Objective:
             terms["upright"] = torch.relu(self.upright_cos - cos) ** 2
         else:
             terms["upright"] = zero
+        if with_joint_terms:
+            terms.update(self.joint_terms(joints, params, seed_pose, relaxed_hands))
+        return terms
+
+    def joint_terms(self, joints: torch.Tensor, params: dict, seed_pose: torch.Tensor,
+                    relaxed_hands: torch.Tensor | None, generator: torch.Generator | None = None) -> dict[str, torch.Tensor]:
+        """The terms of `joint_terms.NAMES`: they read only the joints and the pose (`generator`:
+        the pose encoder's noise)."""
         body_pose = params["body_pose"]
-        terms["self_penetration"] = self.p.self_contact(joints)
-        terms["limits"] = limit_penalty(body_pose, self.limits)
-        terms["pose_reg"] = ((body_pose - seed_pose) ** 2).sum(1)
-        terms["prior"] = self.prior(body_pose) if self.prior is not None else zero
+        zero = body_pose.new_zeros(body_pose.shape[0])
+        terms = {"self_penetration": self.p.self_contact(joints) if self.w.self_penetration else zero,
+                 "limits": limit_penalty(body_pose, self.limits),
+                 "pose_reg": ((body_pose - seed_pose) ** 2).sum(1),
+                 "prior": self.prior(body_pose) if self.prior is not None else zero,
+                 "hand_reg": zero,
+                 "text": self.p.text.loss(joints) if self.p.text is not None and self.w.text else zero,
+                 "alignment": zero}
         if relaxed_hands is not None and "hands" in params:
             terms["hand_reg"] = ((params["hands"] - relaxed_hands) ** 2).sum(1)
-        else:
-            terms["hand_reg"] = zero
-        terms["text"] = self.p.text.loss(joints) if self.p.text is not None else zero
-        if self.p.align is not None:
+        if self.p.align is not None and self.w.alignment:
             terms["alignment"] = 1.0 - self.p.align.score(body_pose, self.p.align_text,
                                                           global_orient=rot6d_to_matrix(params["orient6d"]),
-                                                          copies=self.cfg.alignment_copies)
-        else:
-            terms["alignment"] = zero
+                                                          copies=self.cfg.alignment_copies, generator=generator)
         return terms
 
     @staticmethod

@@ -15,6 +15,7 @@ import torch
 
 from interact.body.rotations import rot6d_to_matrix
 from interact.errors import InteractError
+from interact.optim import joint_terms
 from interact.optim.candidates import initial_candidates, pose_bodies
 from interact.optim.objective import Objective
 from interact.optim.problem import Problem
@@ -55,6 +56,15 @@ def _solve(intent, scene, body, config, device, progress, timings):
     t0 = time.perf_counter()
     params, seeds, relaxed = initial_candidates(problem, config.candidates, config.seed)
     timings["candidates"] = time.perf_counter() - t0
+    joint = joint_terms.start(problem, config, device, (config.candidates, sum(v.shape[1] for v in params.values())))
+    try:
+        return _stages(problem, config, params, seeds, relaxed, joint, progress, timings)
+    finally:
+        joint.close()
+
+
+def _stages(problem, config, params, seeds, relaxed, joint, progress, timings):
+    body = problem.body
 
     stage_log = []
     survivors = torch.arange(config.candidates, device=problem.device)  # original candidate index of each row
@@ -71,23 +81,28 @@ def _solve(intent, scene, body, config, device, progress, timings):
         if fingers and problem.hand_contact and "hands" in params:
             moving.append("hands")
         opt = Adam(params, moving, [stage.lr * LR_SCALE[k] for k in moving])
+        joint.stage(ids, opt.moving, opt.widths, opt.fixed, seeds, relaxed)
         for it in range(stage.iters):
-            leaves = opt.leaves()
-            terms = _evaluate(shaped, objective, leaves, seeds, relaxed)
+            joint.ask(opt.x)     # the joint terms, here or in the second process, while the vertex terms run
+            terms = _evaluate(shaped, objective, opt.leaves(), seeds, relaxed, with_joint_terms=False)
             loss = objective.total(terms)
             loss.sum().backward()
+            joint_values, grad = joint.answer()
+            opt.x.grad += grad
+            loss = loss.detach() + objective.total(joint_values)
             opt.step(annealed(stage.anneal, it, stage.iters))
             if bar is not None:
                 bar.update(1)
                 if it % 10 == 0:
                     bar.set_description(f"{stage.name}")
                     bar.set_postfix(loss=f"{float(loss.min()):.3f}")
-        leaves = opt.leaves()
-        params = {k: v.detach() for k, v in leaves.items()}
+        params = {k: v.detach() for k, v in opt.leaves().items()}
         if not all(torch.isfinite(v).all() for v in params.values()):
             raise InteractError("the optimisation diverged (NaN parameters); try a lower learning rate preset")
+        joint.ask(opt.x, grad=False)
         with torch.no_grad():
-            terms = _evaluate(shaped, objective, params, seeds, relaxed)
+            terms = _evaluate(shaped, objective, params, seeds, relaxed, with_joint_terms=False)
+        terms.update(joint.answer()[0])
         if stage.keep and stage.keep < len(params["transl"]):  # coarse to fine: prune candidates
             best = torch.argsort(objective.total(terms))[: stage.keep]
             params = {k: v[best] for k, v in params.items()}
@@ -175,7 +190,7 @@ def _pose(shaped, params):
                        params["transl"])
 
 
-def _evaluate(shaped, objective, params, seeds, relaxed):
+def _evaluate(shaped, objective, params, seeds, relaxed, with_joint_terms=True):
     out = _pose(shaped, params)
-    return objective.terms(out.vertices, out.joints, params, seeds, relaxed)
+    return objective.terms(out.vertices, out.joints, params, seeds, relaxed, with_joint_terms)
 

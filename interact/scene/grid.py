@@ -39,18 +39,19 @@ class SDFGrid:
             raise ValueError("an SDFGrid needs at least one term")
 
     # ---------------------------------------------------------------- evaluation
-    def __call__(self, points: torch.Tensor) -> torch.Tensor:
-        shape = points.shape[:-1]
-        p = points.reshape(-1, 3).to(self.dtype)
-        if torch.is_grad_enabled() and p.requires_grad:
-            return _SDF.apply(p, self).reshape(shape)
-        return self._evaluate(p, False)[0].reshape(shape)
+    def __call__(self, points: torch.Tensor, sparse_grad: bool = False) -> torch.Tensor:
+        """`sparse_grad`: the caller's loss has a gradient at a few of the points only (a
+        penetration term's points near surfaces, a closest-point term's one a row); it is then
+        worked out at those points alone, in the backward pass."""
+        if torch.is_grad_enabled() and points.requires_grad:
+            return (_SparseSDF if sparse_grad else _SDF).apply(points, self)
+        return self._evaluate(_planes(points, self.dtype), False)[0].reshape(points.shape[:-1])
 
-    def _evaluate(self, p: torch.Tensor, grad: bool):
-        """(N,) values at points (N, 3) and, with `grad`, their (3, N) gradient: each term on the
-        coordinate planes (element-wise over whole rows, which the CPU runs several times faster
-        than over (N, 3) rows), the gradient kept of the term that is the minimum."""
-        pt = p.detach().T.contiguous()
+    def _evaluate(self, pt: torch.Tensor, grad: bool):
+        """(N,) values at points given as coordinate planes (3, N) and, with `grad`, their (3, N)
+        gradient: each term on the planes (element-wise over whole rows, which the CPU runs
+        several times faster than over (N, 3) rows), the gradient kept of the term that is the
+        minimum."""
         out = g = None
         for term in [(self._grid_term, e) for e in self._grids] + [(self._box_term, b) for b in self._boxes] + \
                 [(self._plane_term, q) for q in self._planes]:
@@ -170,20 +171,49 @@ class SDFGrid:
                 f"{self.nbytes / 2**20:.1f} MiB, device={self.device})")
 
 
+def _planes(points: torch.Tensor, dtype) -> torch.Tensor:
+    """(..., 3) points as (3, N) coordinate planes, in one copy whatever their layout (the body's
+    vertices are a transposed view of planes already)."""
+    return points.detach().movedim(-1, 0).reshape(3, -1).to(dtype).contiguous()
+
+
 class _SDF(torch.autograd.Function):
     """The SDF's values, with the gradient worked out alongside them (one pass, no graph of the
     terms and their minimum)."""
 
     @staticmethod
-    def forward(ctx, p, sdf):
-        out, g = sdf._evaluate(p, True)
+    def forward(ctx, points, sdf):
+        out, g = sdf._evaluate(_planes(points, sdf.dtype), True)
         ctx.save_for_backward(g)
-        return out
+        ctx.shape = points.shape
+        return out.reshape(points.shape[:-1])
 
     @staticmethod
     def backward(ctx, go):
         (g,) = ctx.saved_tensors
-        return (g * go).T, None
+        return (g * go.reshape(-1)).T.reshape(ctx.shape), None
+
+
+class _SparseSDF(torch.autograd.Function):
+    """The SDF's values; the gradient is worked out in the backward pass, at the points whose
+    output gradient is not zero."""
+
+    @staticmethod
+    def forward(ctx, points, sdf):
+        pt = _planes(points, sdf.dtype)
+        ctx.save_for_backward(pt)
+        ctx.sdf, ctx.shape = sdf, points.shape
+        return sdf._evaluate(pt, False)[0].reshape(points.shape[:-1])
+
+    @staticmethod
+    def backward(ctx, go):
+        (pt,) = ctx.saved_tensors
+        go = go.reshape(-1)
+        hit = go.nonzero().squeeze(1)
+        grad = pt.new_zeros(pt.shape[1], 3)
+        if len(hit):
+            grad.index_copy_(0, hit, (ctx.sdf._evaluate(pt[:, hit], True)[1] * go[hit]).T)
+        return grad.reshape(ctx.shape), None
 
 
 def voxel_grid_term(grid: VoxelGrid):

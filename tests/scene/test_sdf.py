@@ -176,3 +176,26 @@ def test_second_load_hits_the_cache(bench):
     assert all(st["cached"] for st in again.sdf_stats) and again.sdf_stats
     assert dt < 0.5
     assert np.array_equal(again.sdf([[0.1, 0.1, 0.3]]), bench.sdf([[0.1, 0.1, 0.3]]))
+
+
+def test_sparse_gradient_is_the_dense_one_where_the_loss_reads_it(bench):
+    """`sparse_grad` works the gradient out only at points whose output gradient is not zero (a
+    penetration term's, a closest point's): there it is the dense pass's, elsewhere zero."""
+    grid = bench.sdf_grid()
+    lo, hi = bench.bounds
+    pts = torch.tensor(RNG.uniform(lo - 0.2, hi + 0.2, (4, 300, 3)), dtype=torch.float32)
+
+    def loss(d):   # the optimiser's penetration and floating terms
+        return torch.relu(0.004 - d).sum() + (torch.relu(d.amin(1)) ** 2).sum()
+
+    grads = []
+    for sparse in (False, True):
+        x = pts.clone().requires_grad_(True)
+        d = grid(x, sparse_grad=sparse)
+        loss(d).backward()
+        grads.append(x.grad)
+    assert torch.equal(grid(pts), grid(pts, sparse_grad=True).detach())
+    read = grads[0].abs().sum(-1) > 0
+    assert 0 < int(read.sum()) < read.numel() // 2             # a few points read, the rest not
+    assert torch.allclose(grads[1], grads[0], atol=1e-6)
+    assert torch.all(grads[1][~read] == 0)
