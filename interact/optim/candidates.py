@@ -172,11 +172,19 @@ def initial_candidates(problem, n: int, seed: int) -> dict[str, torch.Tensor]:
     return params, seeds, hands
 
 
+BODY_JOINTS = 22   # the root and the 21 joints of `body_pose`; the model's other joints follow them
+
+
 def pose_bodies(shaped, R_root: torch.Tensor, body_pose: torch.Tensor, hands: torch.Tensor | None,
-                transl: torch.Tensor):
-    """Pose a batch with a world root rotation matrix (the optimiser's 6D-parameterised root)."""
+                transl: torch.Tensor, still: torch.Tensor | None = None):
+    """Pose a batch with a world root rotation matrix (the optimiser's 6D-parameterised root).
+    `still`: the (B, J - BODY_JOINTS, 3, 3) rotations of the joints after the body's, when they
+    do not move (`still_rotations`), so only the body's are converted each time."""
     from interact.body.rotations import axis_angle_to_matrix
 
+    if still is not None:
+        rot = axis_angle_to_matrix(body_pose.reshape(body_pose.shape[0], BODY_JOINTS - 1, 3))
+        return shaped.pose_rotmats(torch.cat([R_root[:, None], rot, still], 1), transl)
     model = shaped.model
     B = body_pose.shape[0]
     p = {"body_pose": body_pose}
@@ -185,3 +193,17 @@ def pose_bodies(shaped, R_root: torch.Tensor, body_pose: torch.Tensor, hands: to
     rot = axis_angle_to_matrix(model.full_pose(p, B))
     rot = torch.cat([R_root[:, None], rot[:, 1:]], 1)
     return shaped.pose_rotmats(rot, transl)
+
+
+def still_rotations(model, body_pose: torch.Tensor, hands: torch.Tensor | None) -> torch.Tensor | None:
+    """The rotations of the joints after the body's (fingers, jaw, eyes) for `pose_bodies`, when
+    `body_pose` holds the body's 21 joints alone (None otherwise)."""
+    from interact.body.rotations import axis_angle_to_matrix
+
+    if body_pose.shape[1] != 3 * (BODY_JOINTS - 1) or model.num_joints <= BODY_JOINTS:
+        return None
+    p = {"body_pose": body_pose.detach()}
+    if hands is not None:
+        p["left_hand_pose"], p["right_hand_pose"] = hands[:, :45].detach(), hands[:, 45:].detach()
+    with torch.no_grad():
+        return axis_angle_to_matrix(model.full_pose(p, body_pose.shape[0]))[:, BODY_JOINTS:]

@@ -16,7 +16,7 @@ import torch
 from interact.body.rotations import rot6d_to_matrix
 from interact.errors import InteractError
 from interact.optim import joint_terms
-from interact.optim.candidates import initial_candidates, pose_bodies
+from interact.optim.candidates import initial_candidates, pose_bodies, still_rotations
 from interact.optim.objective import Objective
 from interact.optim.problem import Problem
 from interact.optim.verify import rank_candidates, verify_candidates
@@ -82,9 +82,10 @@ def _stages(problem, config, params, seeds, relaxed, joint, progress, timings):
             moving.append("hands")
         opt = Adam(params, moving, [stage.lr * LR_SCALE[k] for k in moving])
         joint.stage(ids, opt.moving, opt.widths, opt.fixed, seeds, relaxed)
+        still = None if "hands" in moving else still_rotations(body, params["body_pose"], params.get("hands"))
         for it in range(stage.iters):
             joint.ask(opt.x)     # the joint terms, here or in the second process, while the vertex terms run
-            terms = _evaluate(shaped, objective, opt.leaves(), seeds, relaxed, with_joint_terms=False)
+            terms = _evaluate(shaped, objective, opt.leaves(), seeds, relaxed, with_joint_terms=False, still=still)
             loss = objective.total(terms)
             loss.sum().backward()
             joint_values, grad = joint.answer()
@@ -185,12 +186,12 @@ def stage_subset(problem, n: int, per_part: int = 48) -> np.ndarray:
                                     [body.even_subset(per_part, p) for p in sorted(parts)]))
 
 
-def _pose(shaped, params):
+def _pose(shaped, params, still=None):
     return pose_bodies(shaped, rot6d_to_matrix(params["orient6d"]), params["body_pose"], params.get("hands"),
-                       params["transl"])
+                       params["transl"], still)
 
 
-def _evaluate(shaped, objective, params, seeds, relaxed, with_joint_terms=True):
-    out = _pose(shaped, params)
+def _evaluate(shaped, objective, params, seeds, relaxed, with_joint_terms=True, still=None):
+    out = _pose(shaped, params, still)
     return objective.terms(out.vertices, out.joints, params, seeds, relaxed, with_joint_terms)
 

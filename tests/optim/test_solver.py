@@ -31,3 +31,23 @@ def test_packed_adam_matches_torch_adam():
     for k in ("a", "b"):
         assert torch.allclose(got[k], ref[k], atol=1e-6)
     assert torch.equal(got["c"], start["c"])   # not moving
+
+
+def test_still_joints_converted_once_pose_the_same_bodies():
+    """A stage whose fingers do not move converts their rotations once (`still_rotations`): the
+    same vertices and gradient as converting every joint each time."""
+    from interact.body import BodyModel
+    from interact.optim.candidates import pose_bodies, still_rotations
+
+    body = BodyModel.default()
+    torch.manual_seed(1)
+    pose = (0.3 * torch.randn(3, 63)).requires_grad_(True)
+    hands, transl = 0.2 * torch.randn(3, 90), torch.randn(3, 3)
+    R = torch.linalg.qr(torch.randn(3, 3, 3))[0]
+    still = still_rotations(body, pose, hands)
+    assert still.shape == (3, body.num_joints - 22, 3, 3) and not still.requires_grad
+    out = []
+    for s in (None, still):
+        v = pose_bodies(body.shaped(), R, pose, hands, transl, s).vertices
+        out.append((v, torch.autograd.grad(v.square().sum(), pose)[0]))
+    assert torch.equal(out[0][0], out[1][0]) and torch.equal(out[0][1], out[1][1])
