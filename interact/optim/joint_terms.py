@@ -3,8 +3,8 @@ text score, self-penetration, the pose prior, joint limits and the pose regulari
 gradient in the packed parameters, apart from the vertex terms: in a second process on a second
 core while the solver poses the vertices and evaluates the scene, or in the solver's process.
 
-Either way the computation is the same, in the same order, with the pose encoder's noise drawn
-from a generator of its own: a preset gives the same bodies in one process or two. The second
+Either way the computation is the same, in the same order, with the same noise for the pose
+encoder: a preset gives the same bodies in one process or two. The second
 process is forked once, after the solver's `Problem` is built, so it shares the body, the text
 score and the encoder without loading them again; each iteration the parameters and the answers
 go through shared memory.
@@ -70,13 +70,13 @@ class Joints:
 
 class _Terms:
     """The computation itself, the same in either process: the terms of one stage at the packed
-    parameters x, their gradient in x, and the pose encoder's noise from a generator of its own
-    (seeded from the preset, so both ways draw the same noise)."""
+    parameters x and their gradient in x. The pose encoder's noise comes from the process's random
+    generator, which nothing else draws from while the solver runs: a forked process starts with
+    the solver's, so both ways draw the same noise."""
 
     def __init__(self, problem, config):
         self.problem, self.config = problem, config
         self.joints = Joints(problem)
-        self.generator = torch.Generator(device=problem.device).manual_seed(config.seed)
         self.state = None
 
     def stage(self, ids, moving, widths, fixed, seeds, relaxed) -> None:
@@ -92,7 +92,7 @@ class _Terms:
         with torch.set_grad_enabled(grad):
             x = x.detach().requires_grad_(grad)
             params = {**fixed, **dict(zip(moving, x.split(widths, 1)))}
-            terms = objective.joint_terms(self.joints(params), params, seeds, relaxed, self.generator)
+            terms = objective.joint_terms(self.joints(params), params, seeds, relaxed)
             if grad:
                 objective.total(terms).sum().backward()
         return torch.stack([terms[n].detach() for n in NAMES], 1), (x.grad if grad else None)

@@ -273,9 +273,8 @@ class Objective:
         return terms
 
     def joint_terms(self, joints: torch.Tensor, params: dict, seed_pose: torch.Tensor,
-                    relaxed_hands: torch.Tensor | None, generator: torch.Generator | None = None) -> dict[str, torch.Tensor]:
-        """The terms of `joint_terms.NAMES`: they read only the joints and the pose (`generator`:
-        the pose encoder's noise)."""
+                    relaxed_hands: torch.Tensor | None) -> dict[str, torch.Tensor]:
+        """The terms of `joint_terms.NAMES`: they read only the joints and the pose."""
         body_pose = params["body_pose"]
         zero = body_pose.new_zeros(body_pose.shape[0])
         terms = {"self_penetration": self.p.self_contact(joints) if self.w.self_penetration else zero,
@@ -290,7 +289,7 @@ class Objective:
         if self.p.align is not None and self.w.alignment:
             terms["alignment"] = 1.0 - self.p.align.score(body_pose, self.p.align_text,
                                                           global_orient=rot6d_to_matrix(params["orient6d"]),
-                                                          copies=self.cfg.alignment_copies, generator=generator)
+                                                          copies=self.cfg.alignment_copies)
         return terms
 
     @staticmethod

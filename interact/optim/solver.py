@@ -121,10 +121,14 @@ def _stages(problem, config, params, seeds, relaxed, joint, progress, timings):
         bar.close()
 
     t0 = time.perf_counter()
+    keys = list(params)   # the joint terms on the full mesh too: every draw of noise from one place
+    joint.stage(None, keys, [params[k].shape[1] for k in keys], {}, seeds, relaxed)
+    joint.ask(torch.cat([params[k] for k in keys], 1), grad=False)
     with torch.no_grad():
         shaped = body.shaped()
         objective = Objective(problem, config, None)
-        terms = _evaluate(shaped, objective, params, seeds, relaxed)
+        terms = _evaluate(shaped, objective, params, seeds, relaxed, with_joint_terms=False)
+        terms.update(joint.answer()[0])
         total = objective.total(terms)
         out = _pose(shaped, params)
     rows = verify_candidates(problem, out.vertices, out.joints, terms, total)
