@@ -90,11 +90,11 @@ def _stages(problem, config, params, seeds, relaxed, joint, progress, timings):
             loss.sum().backward()
             joint_values, grad = joint.answer()
             opt.x.grad += grad
-            loss = loss.detach() + objective.total(joint_values)
             opt.step(annealed(stage.anneal, it, stage.iters))
             if bar is not None:
                 bar.update(1)
                 if it % 10 == 0:
+                    loss = loss.detach() + objective.total(joint_values)
                     bar.set_description(f"{stage.name}")
                     bar.set_postfix(loss=f"{float(loss.min()):.3f}")
         params = {k: v.detach() for k, v in opt.leaves().items()}
