@@ -23,6 +23,7 @@ import torch
 from interact.body.lbs import KinematicChain
 from interact.body.rotations import axis_angle_to_matrix, rot6d_to_matrix
 from interact.errors import InteractError
+from interact.optim.candidates import BODY_JOINTS
 
 NAMES = ("self_penetration", "limits", "pose_reg", "prior", "hand_reg", "text", "alignment")
 
@@ -45,7 +46,7 @@ class Joints:
     def __init__(self, problem):
         body = problem.body
         parents = np.asarray(body.parents)
-        used = set(range(min(22, len(parents)))) | set(np.asarray(problem.self_contact.segments, int).ravel().tolist())
+        used = set(range(min(BODY_JOINTS, len(parents)))) | set(np.asarray(problem.self_contact.segments, int).ravel().tolist())
         for j in list(used):
             while parents[j] >= 0:
                 j = int(parents[j])
@@ -128,9 +129,9 @@ def start(problem, config, device, capacity: tuple[int, int]):
     return JointTermsProcess(problem, config, capacity) if available(config, device) else JointTerms(problem, config)
 
 
-class JointTermsProcess(JointTerms):
-    """The joint terms in a second process (forked: it shares the loaded models), the parameters
-    and answers through shared memory."""
+class JointTermsProcess:
+    """`JointTerms` in a second process (forked: it shares the loaded models), the parameters and
+    answers through shared memory."""
 
     def __init__(self, problem, config, capacity: tuple[int, int]):
         ctx = mp.get_context("fork")

@@ -13,7 +13,7 @@ from interact.text.language import vocab as V
 from interact.text.language.clauses import Fragment, Mention, fragments, idiom, ngrams, side_before
 from interact.text.language.intent import Relation
 from interact.text.language.lexicon import scene_vocab, vocab
-from interact.text.language.tuning import FLOOR_PENALTY, POSTURE_BONUS, T_BODY, T_KIND, T_MISSING, T_NAME, T_OBJECT
+from interact.text.language.tuning import FLOOR_PENALTY, POSTURE_BONUS, T_BODY, T_KIND, T_MISSING, T_NAME, T_OBJECT, TIE
 
 
 class Matcher:
@@ -42,7 +42,8 @@ class Matcher:
             m = None
             # a lone -ing word is a verb, not a thing (unless it is a common thing's name: "railing") ...
             verb = j - i == 1 and text.endswith("ing") and cs < 0.95
-            if bs >= T_BODY and bs >= ns and not verb:
+            # a word that names a body part and a part of the scene alike ("legs") is the body's
+            if bs >= T_BODY and bs >= ns - TIE and not verb:
                 _, base, plural = self.v.body[bi]
                 m = Mention("body", i, j, bs, text, base=base, plural=plural, side=side_before(f.tokens, i))
             elif ns >= T_OBJECT and ns > bs and not (verb and ns < 0.9):   # ... unless nearly a name: "railing"

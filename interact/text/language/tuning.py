@@ -4,6 +4,7 @@ Thresholds were tuned on tests/text/test_parse.py's prompts; held-out paraphrase
 """
 
 T_BODY = 0.80        # an n-gram names a body part
+TIE = 1e-4           # similarities this close are equal (one word's embedding against itself: 1 +- float error)
 T_OBJECT = 0.65      # an n-gram names a scene object or part
 T_MISSING = 0.80     # an n-gram names a common object ...
 T_NAME = 0.80        # ... and is this far from every scene name and absent from the scene's words: missing
