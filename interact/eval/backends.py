@@ -28,6 +28,7 @@ def _worker_main(wid: int, tasks, results, draw=None) -> None:
             sample = tasks.get(timeout=1.0)
         except queue.Empty:
             if parent is not None and not parent.is_alive():
+                results.cancel_join_thread()   # nobody reads the results: do not wait to flush them
                 return
             continue
         if sample is None:
