@@ -35,11 +35,16 @@ def run(args: argparse.Namespace) -> int:
 
     from interact.errors import InteractError
     from interact.io import atomic_folder
-    from interact.motion.animate import animate
+    from interact.viz import render_process
 
     out = Path(args.out)
     if out.exists() and not args.overwrite:
         raise InteractError(f"{out} already exists; pass --overwrite or choose another --out")
+    if not args.no_preview:
+        render_process.start()   # Open3D loads in a second process while this one loads torch
+
+    from interact.motion.animate import animate
+
     motion = animate(args.text, args.scene, body=args.body, seconds=args.seconds, fps=args.fps, seed=args.seed,
                      config=args.config, iters=args.iters, progress=not args.quiet and sys.stderr.isatty())
     with atomic_folder(out, args.overwrite) as tmp:

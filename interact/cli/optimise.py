@@ -39,12 +39,17 @@ def run(args: argparse.Namespace) -> int:
     from pathlib import Path
 
     from interact.io import check_writable
+    from interact.viz import render_process
+
+    out = Path(args.out)
+    check_writable(out, args.overwrite)  # fail before any work
+    if not args.no_picture:
+        render_process.start()   # Open3D loads in a second process while this one loads torch
+
     from interact.optim.run import optimise
     from interact.result import RESULT_FILES
     from interact.viz.preview import draw_preview
 
-    out = Path(args.out)
-    check_writable(out, args.overwrite)  # fail before any work
     result = optimise(args.text, load_scene(args.scene, args), body=args.body, config=args.config, device=args.device,
                       seed=args.seed, candidates=args.candidates, iters=args.iters, top_k=args.top_k,
                       progress=not args.quiet and sys.stderr.isatty(), gender=args.gender)

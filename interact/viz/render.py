@@ -23,6 +23,7 @@ from typing import Iterable, Sequence
 import numpy as np
 
 from interact.errors import InteractError
+from interact.viz import render_process
 
 # view name -> (azimuth in degrees from -Y toward +X, elevation in degrees)
 VIEWS = {
@@ -83,15 +84,15 @@ def render_views(
     if up not in ("z", "y"):
         raise InteractError(f"up must be 'z' or 'y', got {up!r}")
     width, height = int(size[0]), int(size[1])
-    geoms = [_to_open3d(mesh, rgb, up) for mesh, rgb in items]
-    bbox = _bbox_of(target, up) if target is not None else _union_bbox(geoms)
+    arrays = [_arrays(mesh, rgb, up) for mesh, rgb in items]
+    bbox = _bbox_of(target, up) if target is not None else _union_bbox(arrays)
 
     if cut is None:
-        frames = _render(geoms, bbox, views, width, height)
+        passes = [(arrays, list(views))]
     else:
         from interact.viz.cutaway import occluding_faces
 
-        frames = []
+        passes = []
         focus, points = cut.get("focus"), cut.get("points")
         inside = [focus is not None and bool(np.all(m.bounds[0] >= focus[0]) and np.all(m.bounds[1] <= focus[1]))
                   for m, _ in items]
@@ -110,13 +111,22 @@ def render_views(
                     if hidden:
                         keep &= ~hidden[cuttable.index(i)]
                 if keep.any():
-                    kept.append((mesh if keep.all() else mesh.submesh([keep], append=True), rgb))
-            frames += _render([_to_open3d(mesh, rgb, up) for mesh, rgb in kept], bbox, [view], width, height)
-    picture = np.concatenate(frames, axis=1)
+                    kept.append(arrays[i] if keep.all() else _arrays(mesh.submesh([keep], append=True), rgb, up))
+            passes.append((kept, [view]))
     out_path = Path(out_path)
     out_path.parent.mkdir(parents=True, exist_ok=True)
-    _write_png(out_path, picture)
+    if not render_process.draw(passes, bbox, width, height, out_path):
+        draw_passes(passes, bbox, width, height, out_path)
     return out_path
+
+
+def draw_passes(passes, bbox: np.ndarray, width: int, height: int, out_path) -> None:
+    """Render each pass (the arrays of its meshes, its views) and write the frames side by side
+    as one PNG at `out_path`."""
+    frames = []
+    for arrays, views in passes:
+        frames += _render([_geometry(*a) for a in arrays], bbox, views, width, height)
+    _write_png(Path(out_path), np.concatenate(frames, axis=1))
 
 
 def cutaway(mesh, eye, room=None, floor=None, top=None) -> np.ndarray:
@@ -173,9 +183,8 @@ def _turn(vertices: np.ndarray, up: str) -> np.ndarray:
     return vertices
 
 
-def _to_open3d(mesh, rgb, up: str):
-    import open3d as o3d
-
+def _arrays(mesh, rgb, up: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(vertices, faces, per-vertex colours in [0, 1]) of a mesh as it is drawn (turned to +Z up)."""
     vertices = _turn(np.asarray(mesh.vertices, dtype=np.float64), up)
     faces = np.asarray(mesh.faces, dtype=np.int32)
     if rgb is not None:
@@ -189,15 +198,21 @@ def _to_open3d(mesh, rgb, up: str):
         vertices = vertices[faces.reshape(-1)]
         faces = np.arange(len(vertices), dtype=np.int32).reshape(-1, 3)
         colours = np.repeat(fc, 3, axis=0)
+    return vertices, faces, np.ascontiguousarray(colours)
+
+
+def _geometry(vertices: np.ndarray, faces: np.ndarray, colours: np.ndarray):
+    import open3d as o3d
+
     geom = o3d.geometry.TriangleMesh(o3d.utility.Vector3dVector(vertices), o3d.utility.Vector3iVector(faces))
-    geom.vertex_colors = o3d.utility.Vector3dVector(np.ascontiguousarray(colours))
+    geom.vertex_colors = o3d.utility.Vector3dVector(colours)
     geom.compute_vertex_normals()
     return geom
 
 
-def _union_bbox(geoms) -> np.ndarray:
-    lo = np.min([np.asarray(g.get_min_bound()) for g in geoms], axis=0)
-    hi = np.max([np.asarray(g.get_max_bound()) for g in geoms], axis=0)
+def _union_bbox(arrays) -> np.ndarray:
+    lo = np.min([v.min(0) for v, _, _ in arrays], axis=0)
+    hi = np.max([v.max(0) for v, _, _ in arrays], axis=0)
     return np.stack([lo, hi])
 
 
@@ -321,6 +336,24 @@ def _open_window(width: int, height: int):
     raise InteractError(
         "could not open an offscreen OpenGL context: install libegl1 (EGL) or xvfb (tools/setup.sh does both)"
     )
+
+
+def warm_up() -> None:
+    """Import Open3D and open and close one hidden window (starting Xvfb if it is needed), so
+    that the first picture does not wait for them; a failure here is left to that picture to report."""
+    try:
+        _open_window(64, 48).destroy_window()
+    except InteractError:
+        pass
+
+
+def stop_xvfb() -> None:
+    """Stop the Xvfb server this process started, if any (a process that leaves through os._exit,
+    as a forked one does, runs no atexit handler)."""
+    global _XVFB
+    if _XVFB is not None:
+        _XVFB.terminate()
+        _XVFB = None
 
 
 def _start_xvfb() -> bool:

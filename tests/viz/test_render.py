@@ -70,3 +70,50 @@ def test_unknown_view_is_a_user_error(tmp_path, scene):
 
     with pytest.raises(InteractError):
         render_views([scene[0]], tmp_path / "x.png", views=("sideways",))
+
+
+DRAW_IN_PROCESS = """
+import sys
+import numpy as np
+import trimesh
+from interact.viz import render_process
+
+assert render_process.start()
+from interact.viz import render_views
+
+body = trimesh.creation.capsule(height=1.2, radius=0.25)
+arm = trimesh.creation.box((0.8, 0.1, 0.1))
+arm.apply_translation((0.6, 0, 0.3))
+out = sys.argv[1]
+render_views([body, (arm, (0.9, 0.1, 0.1))], out + "/far.png", size=(120, 100))
+print("open3d here after the drawing process drew:", "open3d" in sys.modules)
+render_process._PROCESS[0].kill()   # the drawing process is gone: this process draws instead
+render_process._PROCESS[0].join()
+render_views([body, (arm, (0.9, 0.1, 0.1))], out + "/here.png", size=(120, 100))
+print("open3d here after drawing itself:", "open3d" in sys.modules, render_process.running())
+"""
+
+
+def test_the_drawing_process_draws_what_this_process_would(tmp_path):
+    """A command that starts the drawing process gets the same picture without importing Open3D
+    itself; if that process stops, the picture is drawn in the command's own process."""
+    import subprocess
+    import sys
+
+    run = subprocess.run([sys.executable, "-c", DRAW_IN_PROCESS, str(tmp_path)], capture_output=True, text=True,
+                         timeout=120)
+    assert run.returncode == 0, run.stderr
+    assert "open3d here after the drawing process drew: False" in run.stdout
+    assert "open3d here after drawing itself: True False" in run.stdout
+    far, here = _read_png(tmp_path / "far.png"), _read_png(tmp_path / "here.png")
+    assert far.shape == here.shape == (100, 240, 3)
+    assert (far.reshape(-1, 3) < 245).any(axis=1).mean() > 0.05
+    assert np.mean(far != here) < 1e-3   # the same drawing code; a few edge pixels may differ
+
+
+def test_the_drawing_process_is_not_started_once_torch_is_loaded():
+    import torch  # noqa: F401 (forking after torch has started its threads is not safe)
+
+    from interact.viz import render_process
+
+    assert not render_process.start() and not render_process.running()

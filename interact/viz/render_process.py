@@ -1,0 +1,105 @@
+"""Pictures drawn by a process started at launch, so that Open3D's import and the offscreen
+window's start (0.3-0.7 s, Xvfb's too where one is needed) overlap the command's own work on the
+other core instead of coming after it.
+
+`start()` forks the process (Linux) before the command loads its heavy modules; from then on
+`interact.viz.render.render_views` hands it the meshes' arrays and waits for the PNG. Without it,
+or if it has stopped, pictures are drawn in the calling process: the same drawing code either way.
+"""
+
+from __future__ import annotations
+
+import atexit
+import multiprocessing as mp
+import sys
+import traceback
+
+_PROCESS = None   # (process, connection) once started
+
+
+def start() -> bool:
+    """Start the drawing process; True if it runs. Only on Linux (fork) and only before torch and
+    Open3D are imported here: then there is something to overlap, and no threads to fork."""
+    global _PROCESS
+    if _PROCESS is not None:
+        return True
+    if not sys.platform.startswith("linux") or "torch" in sys.modules or "open3d" in sys.modules:
+        return False
+    ctx = mp.get_context("fork")
+    conn, child = ctx.Pipe()
+    proc = ctx.Process(target=_serve, args=(child, conn), daemon=True, name="interact-render")
+    proc.start()
+    child.close()
+    _PROCESS = (proc, conn)
+    atexit.register(stop)
+    return True
+
+
+def running() -> bool:
+    return _PROCESS is not None and _PROCESS[0].is_alive()
+
+
+def draw(passes, bbox, width: int, height: int, out_path) -> bool:
+    """Draw `interact.viz.render.draw_passes(passes, bbox, width, height, out_path)` in the drawing
+    process. False when there is none (or it has stopped): the caller draws the picture itself."""
+    global _PROCESS
+    if _PROCESS is None:
+        return False
+    from interact.errors import InteractError
+
+    proc, conn = _PROCESS
+    try:
+        conn.send((passes, bbox, width, height, str(out_path)))
+        reply = conn.recv()
+    except (EOFError, BrokenPipeError, OSError):
+        _PROCESS = None
+        proc.join(timeout=1.0)
+        return False
+    if reply is not None:
+        raise InteractError(reply)
+    return True
+
+
+def stop() -> None:
+    """Let the drawing process finish (it stops its Xvfb server, if it started one)."""
+    global _PROCESS
+    if _PROCESS is None:
+        return
+    proc, conn = _PROCESS
+    _PROCESS = None
+    try:
+        conn.send(None)
+    except (BrokenPipeError, OSError):
+        pass
+    proc.join(timeout=2.0)
+    if proc.is_alive():
+        proc.terminate()
+    conn.close()
+
+
+def _serve(conn, parent_end) -> None:
+    import signal
+
+    parent_end.close()   # the pipe reads as closed once the command's process has gone
+    signal.signal(signal.SIGINT, signal.SIG_IGN)   # Ctrl-C is the command's: it stops this process
+    from interact.errors import InteractError
+    from interact.viz import render
+
+    try:
+        render.warm_up()
+        while True:
+            try:
+                job = conn.recv()
+            except EOFError:
+                return
+            if job is None:
+                return
+            try:
+                render.draw_passes(*job)
+                conn.send(None)
+            except InteractError as exc:
+                conn.send(str(exc))
+            except Exception:
+                conn.send(f"drawing the picture failed: {traceback.format_exc().strip().splitlines()[-1]}")
+    finally:
+        render.stop_xvfb()
