@@ -1,3 +1,3 @@
-from interact.cli import main
+from interact.cli import entry
 
-raise SystemExit(main())
+entry()

@@ -74,6 +74,22 @@ def main(argv: list[str] | None = None) -> int:
         return 141
 
 
+def entry() -> None:
+    """The `interact` command: `main`, its exit handlers (temporary folders, child processes), and
+    an exit that skips tearing the interpreter down, which takes about 0.5 s with torch and Open3D
+    loaded and frees nothing the system would not."""
+    import atexit
+
+    code = main()
+    atexit._run_exitfuncs()
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (BrokenPipeError, OSError, ValueError):
+            pass
+    os._exit(code)
+
+
 def message(exc: InteractError, args: argparse.Namespace) -> str:
     """The error's line, with the command's option for the argument it is about (`--candidates`)."""
     option = getattr(args, "_options", {}).get(exc.arg)

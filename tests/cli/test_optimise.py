@@ -69,3 +69,23 @@ def test_refuses_an_existing_folder(tmp_path):
                            "--scene", "bench", "--out", str(out)], capture_output=True, text=True, timeout=300)
     assert proc.returncode == 2 and "already exists" in proc.stderr
     assert list(out.iterdir()) == []
+
+
+def test_the_command_writes_every_file_and_its_exit_status(tmp_path):
+    """The installed command end to end, as a user runs it: the picture drawn by the process
+    started at launch, every result file written, and the exit status (3: something the prompt
+    names is missing) kept by the command's fast exit."""
+    from interact.result import RESULT_FILES
+
+    def run(text, out):
+        return subprocess.run([sys.executable, "-m", "interact", "optimise", "--text", text, "--scene", "bench",
+                               "--config", "fast", "--out", str(out), "--quiet"],
+                              capture_output=True, text=True, timeout=300)
+
+    proc = run("sitting on the bench", tmp_path / "ok")
+    assert proc.returncode == 0, proc.stderr
+    assert sorted(p.name for p in (tmp_path / "ok").iterdir()) == sorted(RESULT_FILES)
+    assert "wrote" in proc.stdout and "checks" in proc.stdout
+    assert (tmp_path / "ok" / "preview.png").stat().st_size > 10_000
+    proc = run("sitting on the bench, a hand on the horse", tmp_path / "unmet")
+    assert proc.returncode == 3 and "exit status 3" in proc.stderr
