@@ -35,13 +35,13 @@ def run(args: argparse.Namespace) -> int:
 
     from interact.errors import InteractError
     from interact.io import atomic_folder
-    from interact.viz import render_process
+    from interact.viz.render import start_drawing_process
 
     out = Path(args.out)
     if out.exists() and not args.overwrite:
         raise InteractError(f"{out} already exists; pass --overwrite or choose another --out")
     if not args.no_preview:
-        render_process.start()   # Open3D loads in a second process while this one loads torch
+        start_drawing_process()   # Open3D loads in a second process while this one loads torch
 
     from interact.motion.animate import animate
 

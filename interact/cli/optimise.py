@@ -39,12 +39,12 @@ def run(args: argparse.Namespace) -> int:
     from pathlib import Path
 
     from interact.io import check_writable
-    from interact.viz import render_process
+    from interact.viz.render import start_drawing_process
 
     out = Path(args.out)
     check_writable(out, args.overwrite)  # fail before any work
     if not args.no_picture:
-        render_process.start()   # Open3D loads in a second process while this one loads torch
+        start_drawing_process()   # Open3D loads in a second process while this one loads torch
 
     from interact.optim.run import optimise
     from interact.result import RESULT_FILES

@@ -338,6 +338,12 @@ def _open_window(width: int, height: int):
     )
 
 
+def start_drawing_process() -> bool:
+    """Draw this process's pictures in a second one started now (`interact.viz.render_process`):
+    call it before importing torch. True if it runs."""
+    return render_process.start(warm_up, draw_passes, stop_xvfb)
+
+
 def warm_up() -> None:
     """Import Open3D and open and close one hidden window (starting Xvfb if it is needed), so
     that the first picture does not wait for them; a failure here is left to that picture to report."""

@@ -2,9 +2,10 @@
 window's start (0.3-0.7 s, Xvfb's too where one is needed) overlap the command's own work on the
 other core instead of coming after it.
 
-`start()` forks the process (Linux) before the command loads its heavy modules; from then on
-`interact.viz.render.render_views` hands it the meshes' arrays and waits for the PNG. Without it,
-or if it has stopped, pictures are drawn in the calling process: the same drawing code either way.
+`interact.viz.render.start_drawing_process()` forks it (Linux) before the command loads its heavy
+modules; from then on `render_views` hands it the meshes' arrays and waits for the PNG. Without
+it, or if it has stopped, pictures are drawn in the calling process: the same drawing code either
+way (this module is handed the drawing functions; it does not import them).
 """
 
 from __future__ import annotations
@@ -17,9 +18,10 @@ import traceback
 _PROCESS = None   # (process, connection) once started
 
 
-def start() -> bool:
-    """Start the drawing process; True if it runs. Only on Linux (fork) and only before torch and
-    Open3D are imported here: then there is something to overlap, and no threads to fork."""
+def start(warm_up, draw_passes, finish) -> bool:
+    """Start the drawing process, which calls `warm_up()` once, `draw_passes(*job)` for each job
+    and `finish()` before it ends; True if it runs. Only on Linux (fork) and only before torch
+    and Open3D are imported here: then there is something to overlap, and no threads to fork."""
     global _PROCESS
     if _PROCESS is not None:
         return True
@@ -27,7 +29,7 @@ def start() -> bool:
         return False
     ctx = mp.get_context("fork")
     conn, child = ctx.Pipe()
-    proc = ctx.Process(target=_serve, args=(child, conn), daemon=True, name="interact-render")
+    proc = ctx.Process(target=_serve, args=(child, conn, warm_up, draw_passes, finish), daemon=True, name="interact-render")
     proc.start()
     child.close()
     _PROCESS = (proc, conn)
@@ -40,8 +42,7 @@ def running() -> bool:
 
 
 def draw(passes, bbox, width: int, height: int, out_path) -> bool:
-    """Draw `interact.viz.render.draw_passes(passes, bbox, width, height, out_path)` in the drawing
-    process. False when there is none (or it has stopped): the caller draws the picture itself."""
+    """`draw_passes(passes, bbox, width, height, out_path)` in the drawing process. False when there is none (or it has stopped): the caller draws the picture itself."""
     global _PROCESS
     if _PROCESS is None:
         return False
@@ -77,16 +78,15 @@ def stop() -> None:
     conn.close()
 
 
-def _serve(conn, parent_end) -> None:
+def _serve(conn, parent_end, warm_up, draw_passes, finish) -> None:
     import signal
 
     parent_end.close()   # the pipe reads as closed once the command's process has gone
     signal.signal(signal.SIGINT, signal.SIG_IGN)   # Ctrl-C is the command's: it stops this process
     from interact.errors import InteractError
-    from interact.viz import render
 
     try:
-        render.warm_up()
+        warm_up()
         while True:
             try:
                 job = conn.recv()
@@ -95,11 +95,11 @@ def _serve(conn, parent_end) -> None:
             if job is None:
                 return
             try:
-                render.draw_passes(*job)
+                draw_passes(*job)
                 conn.send(None)
             except InteractError as exc:
                 conn.send(str(exc))
             except Exception:
                 conn.send(f"drawing the picture failed: {traceback.format_exc().strip().splitlines()[-1]}")
     finally:
-        render.stop_xvfb()
+        finish()

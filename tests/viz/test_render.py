@@ -76,10 +76,10 @@ DRAW_IN_PROCESS = """
 import sys
 import numpy as np
 import trimesh
-from interact.viz import render_process
+from interact.viz import render_process, render_views
+from interact.viz.render import start_drawing_process
 
-assert render_process.start()
-from interact.viz import render_views
+assert start_drawing_process()
 
 body = trimesh.creation.capsule(height=1.2, radius=0.25)
 arm = trimesh.creation.box((0.8, 0.1, 0.1))
@@ -115,5 +115,6 @@ def test_the_drawing_process_is_not_started_once_torch_is_loaded():
     import torch  # noqa: F401 (forking after torch has started its threads is not safe)
 
     from interact.viz import render_process
+    from interact.viz.render import start_drawing_process
 
-    assert not render_process.start() and not render_process.running()
+    assert not start_drawing_process() and not render_process.running()
