@@ -1,5 +1,6 @@
 """Optimiser speed: the piano prompt's core optimisation time against a reference measured in the
-same run (200 Adam iterations of smplx's SMPL at batch 32 on a toy loss), plus the CLI wall time.
+same run (200 Adam iterations of smplx's SMPL at batch 32 on a toy loss), plus the CLI wall time
+(one call a round).
 
     .venv/bin/python benchmarks/optimise.py [--config default] [--rounds 3] [--device cpu|cuda] [--no-cli]
 
@@ -100,7 +101,7 @@ def main(argv=None):
     counts = sorted({threads, 1}) if cpu else [threads]
     one = OptimConfig.load(args.config)
     one.processes = 1
-    refs, cores, ones, first = [], [], [], {}
+    refs, cores, ones, clis, first = [], [], [], [], {}
     for r in range(args.rounds):
         if r == 0:   # the reference at its best thread count (on a busy 2-core machine one thread can be faster)
             for n in counts:
@@ -115,6 +116,8 @@ def main(argv=None):
         *times, result = core_seconds(args.config, args.device, body)
         cores.append(times)
         ones.append(core_seconds(one, args.device, body)[0])
+        if not args.no_cli:
+            clis.append(cli_seconds(args.config, args.device))
     ref, core = min(w for w, _ in refs), min(w for w, _ in cores)
     per_round = sorted(c[0] / f[0] for c, f in zip(cores, refs))
     best = result.best
@@ -136,13 +139,19 @@ def main(argv=None):
               f"ratio {ccore / cref:.2f}")
     print(f"result: checks {best['checks_passed']}/{best['checks_total']}, non-collision {best['non_collision']:.3f}, "
           f"contact accuracy {best['requested_contact_accuracy']:.2f}")
-    if not args.no_cli:
-        with tempfile.TemporaryDirectory() as tmp:
-            t0 = time.perf_counter()
-            subprocess.run([str(ROOT / ".venv/bin/interact"), "optimise", "--text", PROMPT, "--scene", "piano_room",
-                            "--out", f"{tmp}/out", "--config", args.config, "--device", args.device, "--quiet"],
-                           check=True, stdout=subprocess.DEVNULL)
-            print(f"CLI wall time (interact optimise, all outputs incl. preview.png): {time.perf_counter() - t0:.2f} s")
+    if clis:
+        print("CLI wall time (interact optimise, all outputs incl. preview.png), a call a round: "
+              + ", ".join(f"{w:.2f}" for w in clis) + f" s; best {min(clis):.2f} s  (goal < 5 s)")
+
+
+def cli_seconds(config: str, device: str) -> float:
+    """Wall seconds of one `interact optimise` call of the piano prompt, a fresh process."""
+    with tempfile.TemporaryDirectory() as tmp:
+        t0 = time.perf_counter()
+        subprocess.run([str(ROOT / ".venv/bin/interact"), "optimise", "--text", PROMPT, "--scene", "piano_room",
+                        "--out", f"{tmp}/out", "--config", config, "--device", device, "--quiet"],
+                       check=True, stdout=subprocess.DEVNULL)
+        return time.perf_counter() - t0
 
 
 if __name__ == "__main__":
