@@ -77,10 +77,13 @@ def main(argv: list[str] | None = None) -> int:
 def entry() -> None:
     """The `interact` command: `main`, its exit handlers (temporary folders, child processes), and
     an exit that skips tearing the interpreter down, which takes about 0.5 s with torch and Open3D
-    loaded and frees nothing the system would not."""
+    loaded and frees nothing the system would not. Under a profiler, tracer or debugger, which
+    write their results as the interpreter ends, the exit is the usual one."""
     import atexit
 
     code = main()
+    if sys.getprofile() is not None or sys.gettrace() is not None:
+        raise SystemExit(code)
     atexit._run_exitfuncs()
     for stream in (sys.stdout, sys.stderr):
         try:

@@ -62,13 +62,10 @@ def run(args: argparse.Namespace) -> int:
 def preview_gif(motion, path: Path, size=(360, 300), max_frames: int = 45, views: int = 2) -> Path:
     """An animated GIF of the motion in its scene (the renderer of preview.png): two fixed cameras
     framed on the whole motion, three-quarter on the body's front at the end and from its side."""
-    import tempfile
-
-    import trimesh
     from PIL import Image
 
     from interact.viz.preview import SCENE_RGB, _floor_patch
-    from interact.viz.render import render_views
+    from interact.viz.render import render_frames
 
     T = motion.num_frames
     idx = np.unique(np.linspace(0, T - 1, min(T, max_frames)).round().astype(int))
@@ -87,13 +84,8 @@ def preview_gif(motion, path: Path, size=(360, 300), max_frames: int = 45, views
     target = np.stack([lo - 0.2, hi + 0.2])
     az = _azimuth(motion)
     chosen = [(az, 15.0), (az - 90.0, 15.0)][:views]
-    frames = []
-    with tempfile.TemporaryDirectory() as tmp:
-        for k, v in enumerate(verts):
-            body = trimesh.Trimesh(v, motion.body.faces, process=False)
-            png = render_views(meshes + [(body, (0.90, 0.55, 0.35))], Path(tmp) / f"{k}.png", views=chosen,
-                               size=size, target=target)
-            frames.append(Image.open(png).convert("P", palette=Image.ADAPTIVE, colors=128))
+    pictures = render_frames(meshes, verts, motion.body.faces, (0.90, 0.55, 0.35), chosen, size, target)
+    frames = [Image.fromarray(p).convert("P", palette=Image.ADAPTIVE, colors=128) for p in pictures]
     step = (idx[1] - idx[0]) if len(idx) > 1 else 1
     duration = int(round(1000 * step / motion.fps))
     frames[0].save(path, save_all=True, append_images=frames[1:], duration=duration, loop=0, optimize=True)

@@ -30,6 +30,10 @@ def register(sub) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from interact.errors import InteractError
+    from interact.viz.render import start_drawing_process
+
+    if not args.no_picture:
+        start_drawing_process()   # Open3D loads in a second process while this one loads torch and MuJoCo
     from interact.physics.simulate import Settings, simulate
     from interact.result import read_result
 

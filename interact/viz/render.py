@@ -115,9 +115,29 @@ def render_views(
             passes.append((kept, [view]))
     out_path = Path(out_path)
     out_path.parent.mkdir(parents=True, exist_ok=True)
-    if not render_process.draw(passes, bbox, width, height, out_path):
-        draw_passes(passes, bbox, width, height, out_path)
+    _draw("passes", passes, bbox, width, height, out_path)
     return out_path
+
+
+def render_frames(statics, frames: np.ndarray, faces: np.ndarray, rgb, views: Sequence, size: tuple[int, int],
+                  target, up: str = "z") -> list[np.ndarray]:
+    """One picture (H, W * len(views), 3) uint8 per frame of a mesh that moves among static ones
+    (a motion, a simulation): `frames` (F, V, 3) its vertices, `faces` and `rgb` its triangles and
+    colour, `statics` as `render_views` takes meshes. The pictures `render_views` would draw frame
+    by frame, from one window: the static meshes are drawn in once, the moving one updated."""
+    items = _normalise(statics) if statics else []
+    width, height = int(size[0]), int(size[1])
+    moving = np.stack([_turn(np.asarray(v, dtype=np.float64), up) for v in frames])
+    rgb = np.asarray(rgb, dtype=np.float64)
+    rgb = rgb / 255.0 if rgb.max() > 1.0 else rgb
+    return _draw("frames", [_arrays(m, c, up) for m, c in items], moving, np.asarray(faces, dtype=np.int32),
+                 rgb, _bbox_of(target, up), list(views), width, height)
+
+
+def _draw(name: str, *args):
+    """DRAWINGS[name](*args) in the drawing process when one runs, else here."""
+    done, result = render_process.call(name, *args)
+    return result if done else DRAWINGS[name](*args)
 
 
 def draw_passes(passes, bbox: np.ndarray, width: int, height: int, out_path) -> None:
@@ -127,6 +147,31 @@ def draw_passes(passes, bbox: np.ndarray, width: int, height: int, out_path) -> 
     for arrays, views in passes:
         frames += _render([_geometry(*a) for a in arrays], bbox, views, width, height)
     _write_png(Path(out_path), np.concatenate(frames, axis=1))
+
+
+def draw_frames(statics, moving: np.ndarray, faces: np.ndarray, rgb, bbox: np.ndarray, views, width: int,
+                height: int) -> list[np.ndarray]:
+    """`render_frames`' pictures from the arrays of the static meshes and the (F, V, 3) frames."""
+    import open3d as o3d
+
+    colours = np.ascontiguousarray(np.broadcast_to(rgb, moving.shape[1:]))
+    body = _geometry(moving[0], faces, colours)
+    vis = _open_window(width, height)
+    try:
+        apply_lighting(vis)
+        for g in [_geometry(*a) for a in statics] + [body]:
+            vis.add_geometry(g, reset_bounding_box=True)
+        pictures = []
+        for k, vertices in enumerate(moving):
+            if k:   # taken out and put back: the view's bounds, which place the lights, follow the mesh
+                vis.remove_geometry(body, reset_bounding_box=True)
+                body.vertices = o3d.utility.Vector3dVector(vertices)
+                body.compute_vertex_normals()
+                vis.add_geometry(body, reset_bounding_box=True)
+            pictures.append(np.concatenate(_capture(vis, bbox, views, width, height), axis=1))
+        return pictures
+    finally:
+        vis.destroy_window()
 
 
 def cutaway(mesh, eye, room=None, floor=None, top=None) -> np.ndarray:
@@ -262,31 +307,36 @@ def camera_pose(view, bbox: np.ndarray, width: int, height: int, fov_deg: float 
 
 
 def _render(geoms, bbox, views: Iterable[str], width: int, height: int) -> list[np.ndarray]:
-    import open3d as o3d
-
     vis = _open_window(width, height)
     try:
         apply_lighting(vis)
         for g in geoms:
             vis.add_geometry(g, reset_bounding_box=True)
-        ctrl = vis.get_view_control()
-        fy = height / 2 / np.tan(np.radians(FOV_DEG) / 2)
-        intrinsic = o3d.camera.PinholeCameraIntrinsic(width, height, fy, fy, width / 2 - 0.5, height / 2 - 0.5)
-        frames = []
-        for view in views:
-            params = o3d.camera.PinholeCameraParameters()
-            params.intrinsic = intrinsic
-            params.extrinsic = camera_pose(view, bbox, width, height)
-            ctrl.convert_from_pinhole_camera_parameters(params, allow_arbitrary=True)
-            ctrl.set_constant_z_near(0.01)
-            ctrl.set_constant_z_far(1000.0)
-            vis.poll_events()
-            vis.update_renderer()
-            buf = np.asarray(vis.capture_screen_float_buffer(do_render=True))
-            frames.append((np.clip(buf, 0, 1) * 255).round().astype(np.uint8))
-        return frames
+        return _capture(vis, bbox, views, width, height)
     finally:
         vis.destroy_window()
+
+
+def _capture(vis, bbox, views: Iterable, width: int, height: int) -> list[np.ndarray]:
+    """What the window's geometry looks like from each view, framed on `bbox`."""
+    import open3d as o3d
+
+    ctrl = vis.get_view_control()
+    fy = height / 2 / np.tan(np.radians(FOV_DEG) / 2)
+    intrinsic = o3d.camera.PinholeCameraIntrinsic(width, height, fy, fy, width / 2 - 0.5, height / 2 - 0.5)
+    frames = []
+    for view in views:
+        params = o3d.camera.PinholeCameraParameters()
+        params.intrinsic = intrinsic
+        params.extrinsic = camera_pose(view, bbox, width, height)
+        ctrl.convert_from_pinhole_camera_parameters(params, allow_arbitrary=True)
+        ctrl.set_constant_z_near(0.01)
+        ctrl.set_constant_z_far(1000.0)
+        vis.poll_events()
+        vis.update_renderer()
+        buf = np.asarray(vis.capture_screen_float_buffer(do_render=True))
+        frames.append((np.clip(buf, 0, 1) * 255).round().astype(np.uint8))
+    return frames
 
 
 def apply_lighting(vis, offscreen: bool = True) -> None:
@@ -341,7 +391,7 @@ def _open_window(width: int, height: int):
 def start_drawing_process() -> bool:
     """Draw this process's pictures in a second one started now (`interact.viz.render_process`):
     call it before importing torch. True if it runs."""
-    return render_process.start(warm_up, draw_passes, stop_xvfb)
+    return render_process.start(warm_up, DRAWINGS, stop_xvfb)
 
 
 def warm_up() -> None:
@@ -396,3 +446,6 @@ def _write_png(path: Path, picture: np.ndarray) -> None:
 
     if not o3d.io.write_image(str(path), o3d.geometry.Image(np.ascontiguousarray(picture))):
         raise InteractError(f"could not write {path}: check the folder is writable")
+
+
+DRAWINGS = {"passes": draw_passes, "frames": draw_frames}   # what the drawing process draws, by name

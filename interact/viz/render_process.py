@@ -3,9 +3,9 @@ window's start (0.3-0.7 s, Xvfb's too where one is needed) overlap the command's
 other core instead of coming after it.
 
 `interact.viz.render.start_drawing_process()` forks it (Linux) before the command loads its heavy
-modules; from then on `render_views` hands it the meshes' arrays and waits for the PNG. Without
-it, or if it has stopped, pictures are drawn in the calling process: the same drawing code either
-way (this module is handed the drawing functions; it does not import them).
+modules; from then on the drawing functions hand it the meshes' arrays and wait for the picture.
+Without it, or if it has stopped, pictures are drawn in the calling process: the same drawing code
+either way (this module is handed the drawing functions by name; it does not import them).
 """
 
 from __future__ import annotations
@@ -18,9 +18,9 @@ import traceback
 _PROCESS = None   # (process, connection) once started
 
 
-def start(warm_up, draw_passes, finish) -> bool:
-    """Start the drawing process, which calls `warm_up()` once, `draw_passes(*job)` for each job
-    and `finish()` before it ends; True if it runs. Only on Linux (fork) and only before torch
+def start(warm_up, drawings: dict, finish) -> bool:
+    """Start the drawing process, which calls `warm_up()` once, `drawings[name](*args)` for each
+    `call(name, *args)` and `finish()` before it ends; True if it runs. Only on Linux (fork) and only before torch
     and Open3D are imported here: then there is something to overlap, and no threads to fork."""
     global _PROCESS
     if _PROCESS is not None:
@@ -29,7 +29,7 @@ def start(warm_up, draw_passes, finish) -> bool:
         return False
     ctx = mp.get_context("fork")
     conn, child = ctx.Pipe()
-    proc = ctx.Process(target=_serve, args=(child, conn, warm_up, draw_passes, finish), daemon=True, name="interact-render")
+    proc = ctx.Process(target=_serve, args=(child, conn, warm_up, drawings, finish), daemon=True, name="interact-render")
     proc.start()
     child.close()
     _PROCESS = (proc, conn)
@@ -41,24 +41,25 @@ def running() -> bool:
     return _PROCESS is not None and _PROCESS[0].is_alive()
 
 
-def draw(passes, bbox, width: int, height: int, out_path) -> bool:
-    """`draw_passes(passes, bbox, width, height, out_path)` in the drawing process. False when there is none (or it has stopped): the caller draws the picture itself."""
+def call(name: str, *args) -> tuple[bool, object]:
+    """(True, the result of drawing `name` on `args` in the drawing process), or (False, None)
+    when there is none (or it has stopped): the caller then draws itself."""
     global _PROCESS
     if _PROCESS is None:
-        return False
+        return False, None
     from interact.errors import InteractError
 
     proc, conn = _PROCESS
     try:
-        conn.send((passes, bbox, width, height, str(out_path)))
-        reply = conn.recv()
+        conn.send((name, args))
+        error, result = conn.recv()
     except (EOFError, BrokenPipeError, OSError):
         _PROCESS = None
         proc.join(timeout=1.0)
-        return False
-    if reply is not None:
-        raise InteractError(reply)
-    return True
+        return False, None
+    if error is not None:
+        raise InteractError(error)
+    return True, result
 
 
 def stop() -> None:
@@ -78,7 +79,7 @@ def stop() -> None:
     conn.close()
 
 
-def _serve(conn, parent_end, warm_up, draw_passes, finish) -> None:
+def _serve(conn, parent_end, warm_up, drawings, finish) -> None:
     import signal
 
     parent_end.close()   # the pipe reads as closed once the command's process has gone
@@ -94,12 +95,13 @@ def _serve(conn, parent_end, warm_up, draw_passes, finish) -> None:
                 return
             if job is None:
                 return
+            name, args = job
             try:
-                draw_passes(*job)
-                conn.send(None)
+                reply = (None, drawings[name](*args))
             except InteractError as exc:
-                conn.send(str(exc))
+                reply = (str(exc), None)
             except Exception:
-                conn.send(f"drawing the picture failed: {traceback.format_exc().strip().splitlines()[-1]}")
+                reply = (f"drawing the picture failed: {traceback.format_exc().strip().splitlines()[-1]}", None)
+            conn.send(reply)
     finally:
         finish()

@@ -45,22 +45,16 @@ def draw_simulation(sim, scene, body, out: Path, size=(300, 280)) -> None:
 def _render_frames(sim, scene, body, size, step: int):
     """Every `step`-th frame rendered from the body's front and side (views no object blocks),
     framed on the body over the whole run: one image per frame, the views side by side."""
-    import trimesh
     from PIL import Image
 
     from interact.viz.preview import BODY_RGB, body_azimuth, clear_views, scene_meshes
-    from interact.viz.render import render_views
+    from interact.viz.render import render_frames
 
     allv = sim.vertices.reshape(-1, 3)
     lo, hi = allv.min(0), allv.max(0)
     target = np.stack([lo - 0.2, hi + 0.2])
     views = clear_views(scene, sim.vertices[0], body_azimuth(sim.joints[0]), n=2)
     statics = scene_meshes(scene, allv)
-    images = []
-    with tempfile.TemporaryDirectory() as tmp:
-        for i in range(0, len(sim.vertices), step):
-            mesh = trimesh.Trimesh(sim.vertices[i], body.faces, process=False)
-            png = render_views(statics + [(mesh, BODY_RGB)], Path(tmp) / f"{i}.png", views=views, size=size,
-                               target=target)
-            images.append(Image.open(png).convert("RGB"))
+    pictures = render_frames(statics, sim.vertices[::step], body.faces, BODY_RGB, views, size, target)
+    images = [Image.fromarray(p) for p in pictures]
     return images

@@ -118,3 +118,22 @@ def test_the_drawing_process_is_not_started_once_torch_is_loaded():
     from interact.viz.render import start_drawing_process
 
     assert not start_drawing_process() and not render_process.running()
+
+
+def test_frames_of_a_moving_mesh_are_what_render_views_draws_of_each(tmp_path, scene):
+    """`render_frames` draws the static meshes once and updates the moving one: the same pictures
+    as a `render_views` call per frame, for a mesh that moves and changes shape."""
+    from interact.viz.render import render_frames
+
+    body, _, floor = scene
+    statics = [(floor, (0.7, 0.7, 0.75))]
+    v = np.asarray(body.vertices)
+    frames = np.stack([v * [1.0, 1.0, 1.0 - 0.2 * k] + [0.3 * k, 0, 0] for k in range(3)])   # squashed and moved
+    views, target = [(30.0, 15.0), (-60.0, 15.0)], np.array([[-1.0, -1.0, 0.0], [1.5, 1.0, 2.0]])
+    pictures = render_frames(statics, frames, body.faces, (0.9, 0.55, 0.35), views, (160, 120), target)
+    assert len(pictures) == 3 and pictures[0].shape == (120, 320, 3) and pictures[0].dtype == np.uint8
+    for k, f in enumerate(frames):
+        each = _read_png(render_views(statics + [(trimesh.Trimesh(f, body.faces, process=False), (0.9, 0.55, 0.35))],
+                                      tmp_path / f"{k}.png", views=views, size=(160, 120), target=target))
+        assert np.mean(pictures[k] != each) < 1e-3, k
+    assert np.mean(pictures[0] != pictures[2]) > 0.01   # the mesh did move
