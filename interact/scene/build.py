@@ -12,7 +12,7 @@ import trimesh
 
 from interact.errors import InteractError
 from interact.scene.affordance import CONTACT_KINDS, POSTURES, Affordance, Contact
-from interact.scene.meshes import (UP_AXES, check_mesh_path, clean, gltf_nodes, load_mesh, node_mesh, to_solids,
+from interact.scene.meshes import (UP_AXES, check_mesh_path, clean, gltf_nodes, join, load_mesh, node_mesh, to_solids,
                                    up_rotation, walk_in)
 from interact.scene.sdf import DEFAULT_VOXEL, Solid
 from interact.scene.spec import LDict, line_of, where
@@ -84,7 +84,8 @@ class SceneObject:
         return list(self.parts)
 
     def mesh(self) -> trimesh.Trimesh:
-        return trimesh.util.concatenate(list(self.parts.values()))
+        """The object's parts as one mesh (geometry only)."""
+        return join(self.parts.values())
 
     def all_solids(self) -> list[Solid]:
         return [s for ss in self.solids.values() for s in ss]

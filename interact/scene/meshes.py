@@ -121,6 +121,18 @@ def clean(mesh: trimesh.Trimesh) -> trimesh.Trimesh:
     return m
 
 
+def join(meshes) -> trimesh.Trimesh:
+    """The meshes' geometry as one mesh (vertices and faces in order, no materials): what
+    `trimesh.util.concatenate` gives less the visuals, whose textures it would hash and pack (seconds
+    for a textured room)."""
+    meshes = list(meshes)
+    offsets = np.cumsum([0] + [len(m.vertices) for m in meshes[:-1]])
+    vertices = np.concatenate([np.asarray(m.vertices, float).reshape(-1, 3) for m in meshes]) if meshes else np.zeros((0, 3))
+    faces = np.concatenate([np.asarray(m.faces, np.int64).reshape(-1, 3) + o for m, o in zip(meshes, offsets)]) \
+        if meshes else np.zeros((0, 3), np.int64)
+    return trimesh.Trimesh(vertices, faces, process=False)
+
+
 def walk_in(mesh: trimesh.Trimesh) -> bool:
     """A room, shelter or hall: people go inside it, so its inside is mostly air."""
     ext = mesh.extents

@@ -14,6 +14,7 @@ import trimesh
 
 from interact.errors import InteractError
 from interact.scene.affordance import Affordance
+from interact.scene.meshes import join
 from interact.scene.build import SceneObject, floor_z
 from interact.scene.load import SCENES_DIR, SceneParts, builtin_names, load_parts, mesh_parts, spec_parts
 from interact.scene.sdf import DEFAULT_MARGIN, MAX_VOXELS, PART_MARGIN, VoxelGrid, cached_grid, exact_sdf
@@ -119,8 +120,8 @@ class Scene:
         return None if n is None else n.copy()
 
     def mesh(self) -> trimesh.Trimesh:
-        """Everything in one world-frame mesh."""
-        return trimesh.util.concatenate([m for o in self.objects for m in o.parts.values()])
+        """Everything in one world-frame mesh (geometry only)."""
+        return join(m for o in self.objects for m in o.parts.values())
 
     @property
     def bounds(self) -> np.ndarray:

@@ -11,6 +11,7 @@ from interact.body.facing import across, forward
 BODY_RGB = (0.90, 0.55, 0.35)
 PART_RGB = (0.35, 0.65, 0.95)   # the object parts the prompt asks the body to touch
 SCENE_RGB = (0.72, 0.72, 0.75)
+FLOOR_LIFT = 0.001   # metres
 
 
 def preview(result, out_path, size=(560, 480)) -> Path:
@@ -89,12 +90,14 @@ def body_azimuth(joints: np.ndarray) -> float:
 
 
 def _floor_patch(vertices: np.ndarray, height: float = 0.0, half: float = 1.5):
-    """A finite floor square under the body at the scene's floor `height` (the scene floor may be huge)."""
+    """A finite floor square under the body at the scene's floor `height` (the scene floor may be
+    huge), its top FLOOR_LIFT above it so that a room mesh's own floor does not show through it in
+    stripes."""
     import trimesh
 
     c = vertices.mean(0)
     box = trimesh.creation.box(extents=(2 * half, 2 * half, 0.02))
-    box.apply_translation((c[0], c[1], height - 0.01))
+    box.apply_translation((c[0], c[1], height - 0.01 + FLOOR_LIFT))
     return box
 
 

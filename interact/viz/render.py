@@ -111,7 +111,7 @@ def render_views(
                     if hidden:
                         keep &= ~hidden[cuttable.index(i)]
                 if keep.any():
-                    kept.append(arrays[i] if keep.all() else _arrays(mesh.submesh([keep], append=True), rgb, up))
+                    kept.append(arrays[i] if keep.all() else _kept_faces(arrays[i], keep))
             passes.append((kept, [view]))
     out_path = Path(out_path)
     out_path.parent.mkdir(parents=True, exist_ok=True)
@@ -144,8 +144,16 @@ def draw_passes(passes, bbox: np.ndarray, width: int, height: int, out_path) -> 
     """Render each pass (the arrays of its meshes, its views) and write the frames side by side
     as one PNG at `out_path`."""
     frames = []
-    for arrays, views in passes:
-        frames += _render([_geometry(*a) for a in arrays], bbox, views, width, height)
+    vis = _open_window(width, height)
+    try:
+        apply_lighting(vis)
+        for arrays, views in passes:
+            vis.clear_geometries()
+            for g in [_geometry(*a) for a in arrays]:
+                vis.add_geometry(g, reset_bounding_box=True)
+            frames += _capture(vis, bbox, views, width, height)
+    finally:
+        vis.destroy_window()
     _write_png(Path(out_path), np.concatenate(frames, axis=1))
 
 
@@ -244,6 +252,14 @@ def _arrays(mesh, rgb, up: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         faces = np.arange(len(vertices), dtype=np.int32).reshape(-1, 3)
         colours = np.repeat(fc, 3, axis=0)
     return vertices, faces, np.ascontiguousarray(colours)
+
+
+def _kept_faces(arrays, keep: np.ndarray):
+    """A mesh's arrays (`_arrays`) with the faces where `keep` (F,) holds, and the vertices they use."""
+    vertices, faces, colours = arrays
+    faces = faces[keep]
+    used, faces = np.unique(faces, return_inverse=True)
+    return vertices[used], faces.reshape(-1, 3).astype(np.int32), colours[used]
 
 
 def _geometry(vertices: np.ndarray, faces: np.ndarray, colours: np.ndarray):

@@ -75,3 +75,24 @@ def test_unread_required_extension_is_named(tmp_path):
         load_mesh(p, "scene")
     msg = str(e.value)
     assert "KHR_draco_mesh_compression" in msg and "\n" not in msg
+
+
+def test_joined_meshes_keep_the_geometry_and_leave_the_textures():
+    """`join` (a scene's or an object's one mesh) stacks vertices and faces as trimesh's
+    concatenate does, without the textured materials that concatenate would hash and pack."""
+    import numpy as np
+    import trimesh
+    from PIL import Image
+
+    from interact.scene.meshes import join
+
+    a = trimesh.creation.box((1.0, 1.0, 1.0))
+    b = trimesh.creation.icosphere(subdivisions=2)
+    b.apply_translation((2.0, 0, 0))
+    for m in (a, b):
+        m.visual = trimesh.visual.TextureVisuals(uv=np.random.default_rng(0).uniform(size=(len(m.vertices), 2)),
+                                                 image=Image.new("RGB", (64, 64), (200, 30, 30)))
+    joined, reference = join([a, b]), trimesh.util.concatenate([a, b])
+    assert np.array_equal(joined.vertices, reference.vertices) and np.array_equal(joined.faces, reference.faces)
+    assert joined.visual.kind is None and reference.visual.kind == "texture"
+    assert len(join([]).faces) == 0

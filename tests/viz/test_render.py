@@ -137,3 +137,21 @@ def test_frames_of_a_moving_mesh_are_what_render_views_draws_of_each(tmp_path, s
                                       tmp_path / f"{k}.png", views=views, size=(160, 120), target=target))
         assert np.mean(pictures[k] != each) < 1e-3, k
     assert np.mean(pictures[0] != pictures[2]) > 0.01   # the mesh did move
+
+
+def test_a_cut_away_keeps_the_faces_a_submesh_would():
+    """The cut-away views draw a mesh's kept faces from its arrays: the same vertices, faces and
+    colours as trimesh's submesh of them (which would also repack any textures), and a mesh with
+    face colours keeps each kept face's colour."""
+    from interact.viz.render import _arrays, _kept_faces
+
+    mesh = trimesh.creation.icosphere(subdivisions=2)
+    keep = mesh.triangles_center[:, 2] < 0.3
+    got, want = _kept_faces(_arrays(mesh, (0.2, 0.4, 0.6), "z"), keep), _arrays(mesh.submesh([keep], append=True),
+                                                                                 (0.2, 0.4, 0.6), "z")
+    for g, w in zip(got, want):
+        np.testing.assert_array_equal(g, w)
+    mesh.visual.face_colors = np.random.default_rng(1).integers(0, 255, (len(mesh.faces), 4))
+    (v, f, c), (V, F, C) = _kept_faces(_arrays(mesh, None, "z"), keep), _arrays(mesh, None, "z")
+    np.testing.assert_array_equal(v[f], V[F[keep]])
+    np.testing.assert_array_equal(c[f], C[F[keep]])
