@@ -49,12 +49,19 @@ def check_mesh_path(path: Path, context: str) -> Path:
 
 def _load(path: Path, context: str, force: str):
     """trimesh's load, with web glTF (meshopt-compressed, quantized) decoded first; a glTF file is
-    read once (trimesh gets the bytes already read)."""
+    read once (trimesh gets the bytes already read). Textures are dropped (vertex and face colours
+    stay): nothing here draws them, and trimesh would hash and repack them each time a mesh is
+    split into parts or joined (seconds for a textured room)."""
     if path.suffix.lower() in (".glb", ".gltf"):
         from interact.scene.gltf import open_gltf
 
-        return trimesh.load(**open_gltf(path, context), force=force, process=True)
-    return trimesh.load(str(path), force=force, process=True)
+        loaded = trimesh.load(**open_gltf(path, context), force=force, process=True)
+    else:
+        loaded = trimesh.load(str(path), force=force, process=True)
+    for mesh in loaded.geometry.values() if isinstance(loaded, trimesh.Scene) else [loaded]:
+        if getattr(mesh, "visual", None) is not None and mesh.visual.kind == "texture":
+            mesh.visual = trimesh.visual.ColorVisuals(mesh=mesh)
+    return loaded
 
 
 def load_mesh(path: Path, context: str) -> trimesh.Trimesh:

@@ -96,3 +96,20 @@ def test_joined_meshes_keep_the_geometry_and_leave_the_textures():
     assert np.array_equal(joined.vertices, reference.vertices) and np.array_equal(joined.faces, reference.faces)
     assert joined.visual.kind is None and reference.visual.kind == "texture"
     assert len(join([]).faces) == 0
+
+
+def test_a_textured_glb_is_read_as_its_geometry_without_the_texture(tmp_path):
+    """Textures are dropped at load (nothing draws them; trimesh would repack them whenever the
+    mesh is split into parts): the same triangles, no texture visual."""
+    import numpy as np
+    from PIL import Image
+
+    box = trimesh.creation.box((1.0, 0.5, 0.25))
+    box.visual = trimesh.visual.TextureVisuals(uv=np.random.default_rng(0).uniform(size=(len(box.vertices), 2)),
+                                               image=Image.new("RGB", (32, 32), (10, 120, 200)))
+    path = tmp_path / "textured.glb"
+    box.export(path)
+    m = load_mesh(path, "scene")
+    assert m.visual.kind != "texture"
+    np.testing.assert_allclose(np.sort(m.triangles.reshape(-1, 9), 0), np.sort(box.triangles.reshape(-1, 9), 0),
+                               atol=1e-6)
