@@ -14,16 +14,18 @@ MAX_LAYERS = 16      # faces one ray may pass through (walls, shelves, a counter
 
 
 def occluding_faces(meshes: list, eye: np.ndarray, points: np.ndarray, layers: int = MAX_LAYERS) -> list[np.ndarray]:
-    """For each trimesh in `meshes` (world frame), a bool mask of the faces that stand between
-    `eye` (3,) and any of `points` (N, 3): the faces to leave out of the picture."""
+    """For each mesh in `meshes` (world frame: trimesh meshes or (vertices, faces) pairs), a bool
+    mask of the faces that stand between `eye` (3,) and any of `points` (N, 3): the faces to leave
+    out of the picture."""
     import open3d as o3d
 
+    meshes = [(m.vertices, m.faces) if hasattr(m, "faces") else m for m in meshes]
     scene = o3d.t.geometry.RaycastingScene()
     ids = []
-    for m in meshes:
-        ids.append(scene.add_triangles(np.asarray(m.vertices, np.float32), np.asarray(m.faces, np.uint32)))
+    for vertices, faces in meshes:
+        ids.append(scene.add_triangles(np.asarray(vertices, np.float32), np.asarray(faces, np.uint32)))
     which = {gid: i for i, gid in enumerate(ids)}
-    masks = [np.zeros(len(m.faces), bool) for m in meshes]
+    masks = [np.zeros(len(faces), bool) for _, faces in meshes]
     eye = np.asarray(eye, np.float64)
     d = np.asarray(points, np.float64) - eye
     length = np.linalg.norm(d, axis=1)

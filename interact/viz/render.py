@@ -87,35 +87,15 @@ def render_views(
     arrays = [_arrays(mesh, rgb, up) for mesh, rgb in items]
     bbox = _bbox_of(target, up) if target is not None else _union_bbox(arrays)
 
-    if cut is None:
-        passes = [(arrays, list(views))]
-    else:
-        from interact.viz.cutaway import occluding_faces
-
-        passes = []
-        focus, points = cut.get("focus"), cut.get("points")
-        inside = [focus is not None and bool(np.all(m.bounds[0] >= focus[0]) and np.all(m.bounds[1] <= focus[1]))
-                  for m, _ in items]
-        top = None if points is None else float(np.max(np.asarray(points)[:, 2])) + 0.3
-        for view in views:
-            extrinsic = camera_pose(view, bbox, width, height)
-            eye = -extrinsic[:3, :3].T @ extrinsic[:3, 3]
-            cuttable = [i for i, flag in enumerate(inside) if not flag]
-            hidden = ([] if points is None else
-                      occluding_faces([items[i][0] for i in cuttable], eye, np.asarray(points, float)))
-            kept = []
-            for i, (mesh, rgb) in enumerate(items):
-                keep = np.ones(len(mesh.faces), bool)
-                if i in cuttable:
-                    keep = cutaway(mesh, eye, cut.get("room"), cut.get("floor"), top)
-                    if hidden:
-                        keep &= ~hidden[cuttable.index(i)]
-                if keep.any():
-                    kept.append(arrays[i] if keep.all() else _kept_faces(arrays[i], keep))
-            passes.append((kept, [view]))
     out_path = Path(out_path)
     out_path.parent.mkdir(parents=True, exist_ok=True)
-    _draw("passes", passes, bbox, width, height, out_path)
+    if cut is None:
+        _draw("passes", [(arrays, list(views))], bbox, width, height, out_path)
+    else:
+        focus = cut.get("focus")
+        inside = [focus is not None and bool(np.all(m.bounds[0] >= focus[0]) and np.all(m.bounds[1] <= focus[1]))
+                  for m, _ in items]
+        _draw("cut", arrays, inside, list(views), bbox, width, height, cut, out_path)
     return out_path
 
 
@@ -157,6 +137,44 @@ def draw_passes(passes, bbox: np.ndarray, width: int, height: int, out_path) -> 
     _write_png(Path(out_path), np.concatenate(frames, axis=1))
 
 
+def draw_cut(arrays, inside: list[bool], views, bbox: np.ndarray, width: int, height: int, cut: dict,
+             out_path) -> None:
+    """`draw_passes` for `render_views`' cut-away views: each view without the ceiling and the
+    faces between its camera and the points to keep in sight, of the meshes not `inside` the
+    focus box."""
+    from interact.viz.cutaway import occluding_faces
+
+    points = cut.get("points")
+    top = None if points is None else float(np.max(np.asarray(points)[:, 2])) + 0.3
+    cuttable = [i for i, flag in enumerate(inside) if not flag]
+    faces_of = {i: _centres_and_normals(*arrays[i][:2]) for i in cuttable}
+    passes = []
+    for view in views:
+        extrinsic = camera_pose(view, bbox, width, height)
+        eye = -extrinsic[:3, :3].T @ extrinsic[:3, 3]
+        hidden = ([] if points is None else
+                  occluding_faces([arrays[i][:2] for i in cuttable], eye, np.asarray(points, float)))
+        kept = []
+        for i, a in enumerate(arrays):
+            keep = np.ones(len(a[1]), bool)
+            if i in faces_of:
+                keep = cutaway(*faces_of[i], eye, cut.get("room"), cut.get("floor"), top)
+                if hidden:
+                    keep &= ~hidden[cuttable.index(i)]
+            if keep.any():
+                kept.append(a if keep.all() else _kept_faces(a, keep))
+        passes.append((kept, [view]))
+    draw_passes(passes, bbox, width, height, out_path)
+
+
+def _centres_and_normals(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(F, 3) face centres and unit normals (zero for a degenerate face), as trimesh gives them."""
+    tri = vertices[faces]
+    n = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+    norm = np.linalg.norm(n, axis=1, keepdims=True)
+    return tri.mean(1), np.divide(n, norm, out=np.zeros_like(n), where=norm > 0)
+
+
 def draw_frames(statics, moving: np.ndarray, faces: np.ndarray, rgb, bbox: np.ndarray, views, width: int,
                 height: int) -> list[np.ndarray]:
     """`render_frames`' pictures from the arrays of the static meshes and the (F, V, 3) frames."""
@@ -182,13 +200,13 @@ def draw_frames(statics, moving: np.ndarray, faces: np.ndarray, rgb, bbox: np.nd
         vis.destroy_window()
 
 
-def cutaway(mesh, eye, room=None, floor=None, top=None) -> np.ndarray:
-    """Which faces of `mesh` (world, +Z up) to keep for a camera at `eye` (3,) in a room (`room`:
-    its (2,3) bounds, `floor`: z): the ceiling goes (faces higher than 1.9 m above the floor and
-    above `top`), and, when nothing says what must stay in sight, the upright faces in the outer
-    30% of the room on the sides that face the eye (its walls there). What hides a body is found
-    by rays instead (`interact.viz.cutaway.occluding_faces`)."""
-    c = mesh.triangles_center
+def cutaway(centres: np.ndarray, normals: np.ndarray, eye, room=None, floor=None, top=None) -> np.ndarray:
+    """Which faces of a mesh (their (F,3) `centres` and unit `normals`, world, +Z up) to keep for a
+    camera at `eye` (3,) in a room (`room`: its (2,3) bounds, `floor`: z): the ceiling goes (faces
+    higher than 1.9 m above the floor and above `top`), and, when nothing says what must stay in
+    sight, the upright faces in the outer 30% of the room on the sides that face the eye (its walls
+    there). What hides a body is found by rays instead (`interact.viz.cutaway.occluding_faces`)."""
+    c = centres
     keep = np.ones(len(c), bool)
     if room is None:
         return keep
@@ -198,7 +216,7 @@ def cutaway(mesh, eye, room=None, floor=None, top=None) -> np.ndarray:
     if top is None:
         mid, half = (lo + hi) / 2, (hi - lo) / 2
         look = (eye - mid)[:2]
-        upright = np.abs(mesh.face_normals[:, 2]) < 0.3
+        upright = np.abs(normals[:, 2]) < 0.3
         for axis in (0, 1):
             for sign in (1.0, -1.0):
                 if sign * look[axis] > 0.3 * np.linalg.norm(look):
@@ -464,4 +482,4 @@ def _write_png(path: Path, picture: np.ndarray) -> None:
         raise InteractError(f"could not write {path}: check the folder is writable")
 
 
-DRAWINGS = {"passes": draw_passes, "frames": draw_frames}   # what the drawing process draws, by name
+DRAWINGS = {"passes": draw_passes, "cut": draw_cut, "frames": draw_frames}   # what the drawing process draws, by name

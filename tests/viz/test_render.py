@@ -86,6 +86,10 @@ arm = trimesh.creation.box((0.8, 0.1, 0.1))
 arm.apply_translation((0.6, 0, 0.3))
 out = sys.argv[1]
 render_views([body, (arm, (0.9, 0.1, 0.1))], out + "/far.png", size=(120, 100))
+room = trimesh.creation.box((4.0, 4.0, 2.5))
+room.apply_translation((0, 0, 1.25))
+render_views([body, room], out + "/cut.png", size=(120, 100),
+             cut=dict(focus=body.bounds, points=body.vertices[::10], room=room.bounds, floor=0.0))
 print("open3d here after the drawing process drew:", "open3d" in sys.modules)
 render_process._PROCESS[0].kill()   # the drawing process is gone: this process draws instead
 render_process._PROCESS[0].join()
@@ -96,7 +100,8 @@ print("open3d here after drawing itself:", "open3d" in sys.modules, render_proce
 
 def test_the_drawing_process_draws_what_this_process_would(tmp_path):
     """A command that starts the drawing process gets the same picture without importing Open3D
-    itself; if that process stops, the picture is drawn in the command's own process."""
+    itself, cut-away views of a room included; if that process stops, the picture is drawn in the
+    command's own process."""
     import subprocess
     import sys
 
@@ -109,6 +114,8 @@ def test_the_drawing_process_draws_what_this_process_would(tmp_path):
     assert far.shape == here.shape == (100, 240, 3)
     assert (far.reshape(-1, 3) < 245).any(axis=1).mean() > 0.05
     assert np.mean(far != here) < 1e-3   # the same drawing code; a few edge pixels may differ
+    cut = _read_png(tmp_path / "cut.png")   # the room's walls and ceiling cut away: the body in sight
+    assert ((cut[..., 0] > 150) & (cut[..., 2] < 150)).mean() > 0.01
 
 
 def test_the_drawing_process_is_not_started_once_torch_is_loaded():
