@@ -49,6 +49,10 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
+    if args.picture:
+        from interact.viz.render import start_drawing_process
+
+        start_drawing_process()   # Open3D loads in a second process while this one loads torch and the model
     model = _load_model(args)
     params = read_params(args.params, model, args.index) if args.params else {}
     if args.betas:

@@ -121,8 +121,9 @@ def _cmd_show(args) -> int:
     import numpy as np
 
     from interact.errors import InteractError
-    from interact.viz.render import render_views
+    from interact.viz.render import render_views, start_drawing_process
 
+    start_drawing_process()   # Open3D loads in a second process while this one loads the scene
     scene = load_scene(args.scene, args)
     try:
         w, h = (int(v) for v in args.size.lower().split("x"))
