@@ -32,6 +32,7 @@ def even_subset(points: np.ndarray, n: int) -> np.ndarray:
     first = order[np.r_[True, inverse[order][1:] != inverse[order][:-1]]]
     return np.sort(first)
 
+
 def _cell_keys(points, lo_pt, cell):
     """The points in cell units from `lo_pt`, and each point's cell as one integer."""
     scaled = (points - lo_pt) / cell

@@ -14,9 +14,9 @@ import trimesh
 
 from interact.errors import InteractError
 from interact.scene.affordance import Affordance
-from interact.scene.meshes import join
 from interact.scene.build import SceneObject, floor_z
 from interact.scene.load import SCENES_DIR, SceneParts, builtin_names, load_parts, mesh_parts, spec_parts
+from interact.scene.meshes import join
 from interact.scene.sdf import DEFAULT_MARGIN, MAX_VOXELS, PART_MARGIN, VoxelGrid, cached_grid, exact_sdf
 
 __all__ = ["Scene", "SceneObject", "builtin_names", "SCENES_DIR"]

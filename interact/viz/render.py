@@ -17,6 +17,7 @@ import os
 import shutil
 import subprocess
 import time
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Iterable, Sequence
 
@@ -124,16 +125,12 @@ def draw_passes(passes, bbox: np.ndarray, width: int, height: int, out_path) -> 
     """Render each pass (the arrays of its meshes, its views) and write the frames side by side
     as one PNG at `out_path`."""
     frames = []
-    vis = _open_window(width, height)
-    try:
-        apply_lighting(vis)
+    with _lit_window(width, height) as vis:
         for arrays, views in passes:
             vis.clear_geometries()
             for g in [_geometry(*a) for a in arrays]:
                 vis.add_geometry(g, reset_bounding_box=True)
             frames += _capture(vis, bbox, views, width, height)
-    finally:
-        vis.destroy_window()
     _write_png(Path(out_path), np.concatenate(frames, axis=1))
 
 
@@ -182,12 +179,10 @@ def draw_frames(statics, moving: np.ndarray, faces: np.ndarray, rgb, bbox: np.nd
 
     colours = np.ascontiguousarray(np.broadcast_to(rgb, moving.shape[1:]))
     body = _geometry(moving[0], faces, colours)
-    vis = _open_window(width, height)
-    try:
-        apply_lighting(vis)
+    pictures = []
+    with _lit_window(width, height) as vis:
         for g in [_geometry(*a) for a in statics] + [body]:
             vis.add_geometry(g, reset_bounding_box=True)
-        pictures = []
         for k, vertices in enumerate(moving):
             if k:   # taken out and put back: the view's bounds, which place the lights, follow the mesh
                 vis.remove_geometry(body, reset_bounding_box=True)
@@ -195,9 +190,7 @@ def draw_frames(statics, moving: np.ndarray, faces: np.ndarray, rgb, bbox: np.nd
                 body.compute_vertex_normals()
                 vis.add_geometry(body, reset_bounding_box=True)
             pictures.append(np.concatenate(_capture(vis, bbox, views, width, height), axis=1))
-        return pictures
-    finally:
-        vis.destroy_window()
+    return pictures
 
 
 def cutaway(centres: np.ndarray, normals: np.ndarray, eye, room=None, floor=None, top=None) -> np.ndarray:
@@ -340,13 +333,13 @@ def camera_pose(view, bbox: np.ndarray, width: int, height: int, fov_deg: float 
     return extrinsic
 
 
-def _render(geoms, bbox, views: Iterable[str], width: int, height: int) -> list[np.ndarray]:
+@contextmanager
+def _lit_window(width: int, height: int):
+    """A hidden window with the pictures' lights, closed on leaving."""
     vis = _open_window(width, height)
     try:
         apply_lighting(vis)
-        for g in geoms:
-            vis.add_geometry(g, reset_bounding_box=True)
-        return _capture(vis, bbox, views, width, height)
+        yield vis
     finally:
         vis.destroy_window()
 

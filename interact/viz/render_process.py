@@ -20,8 +20,9 @@ _PROCESS = None   # (process, connection) once started
 
 def start(warm_up, drawings: dict, finish) -> bool:
     """Start the drawing process, which calls `warm_up()` once, `drawings[name](*args)` for each
-    `call(name, *args)` and `finish()` before it ends; True if it runs. Only on Linux (fork) and only before torch
-    and Open3D are imported here: then there is something to overlap, and no threads to fork."""
+    `call(name, *args)` and `finish()` before it ends; True if it runs. Only on Linux (fork) and
+    only before torch and Open3D are imported here: then there is something to overlap, and no
+    threads to fork."""
     global _PROCESS
     if _PROCESS is not None:
         return True
