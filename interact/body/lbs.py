@@ -116,18 +116,57 @@ def skin(weights_t: torch.Tensor, A: torch.Tensor, xs: tuple[torch.Tensor, torch
     return torch.stack(out, -1)
 
 
-def skinning_basis(weights: torch.Tensor, v_rest: torch.Tensor) -> torch.Tensor:
-    """(J*4, V) basis M with M[4j+k, v] = w[v,j] * [x_v, 1][k], for a rest shape shared by the batch.
+def skinning_basis(weights: torch.Tensor, v_rest: torch.Tensor) -> "SkinningBasis":
+    """The basis of a rest shape shared by the batch, for `skin_shared`.
 
-    Then skinning is linear in the transforms: posed = A' @ M, one GEMM forward and backward
-    (see `skin_shared`), with no per-vertex transform ever formed.
+    Skinning is then linear in the transforms: posed = A' @ M with M[4j+k, v] = w[v,j] * [x_v, 1][k],
+    one GEMM forward and backward, with no per-vertex transform ever formed. Most vertices carry
+    weight on a few of the joints (a hand's fingers move only the hand), so the vertices are split
+    in two blocks, each with the rows of the joints that move it: of the splits that set apart the
+    vertices moved by the joints that move the fewest, the one with the fewest multiplications.
     """
-    xh = torch.cat([v_rest, torch.ones_like(v_rest[:, :1])], -1)  # (V, 4)
-    return (weights[:, :, None] * xh[:, None, :]).reshape(weights.shape[0], -1).T.contiguous()
+    used = weights != 0                                            # (V, J)
+    V, J = used.shape
+    rank = torch.empty(J, dtype=torch.long, device=weights.device)
+    rank[torch.argsort(used.sum(0), stable=True)] = torch.arange(J, device=weights.device)  # fewest vertices first
+    # split k sets apart the vertices moved by any of the k rarest joints: those whose rarest joint
+    # ranks below k; a joint moves that block when its lowest-ranked vertex ranks below k, the
+    # other block when its highest-ranked one does not
+    r = torch.where(used, rank, J).amin(1)                          # (V,) each vertex's rarest joint
+    low = torch.where(used, r[:, None], J).amin(0)                  # (J,)
+    high = torch.where(used, r[:, None], -1).amax(0)
+    k = torch.arange(1, J, device=weights.device)[:, None]
+    n2 = (r[None] < k).sum(1)                                       # (J-1,) vertices in the second block
+    cost = (high[None] >= k).sum(1) * (V - n2) + (low[None] < k).sum(1) * n2
+    cost = torch.where((n2 > 0) & (n2 < V), cost, J * V)
+    best = int(cost.argmin()) if len(cost) else 0
+    second = r < best + 1 if len(cost) and int(cost[best]) < J * V else None
+    groups = [torch.arange(V, device=weights.device)] if second is None else \
+        [torch.nonzero(~second).squeeze(1), torch.nonzero(second).squeeze(1)]
+    blocks = []
+    for g in groups:
+        joints = torch.nonzero(used[g].any(0)).squeeze(1)
+        xh = torch.cat([v_rest[g], torch.ones_like(v_rest[g, :1])], -1)  # (V_g, 4)
+        blocks.append((joints, (weights[g][:, joints, None] * xh[:, None, :]).reshape(len(g), -1).T.contiguous()))
+    order = torch.cat(groups)
+    inverse = None if second is None else torch.empty_like(order).index_copy_(0, order, torch.arange(V, device=order.device))
+    return SkinningBasis(blocks, inverse)
 
 
-def skin_shared(basis: torch.Tensor, A: torch.Tensor) -> torch.Tensor:
-    """Skin a rest shape shared by the batch: (J*4, V) basis, (B, J, 3, 4) transforms -> (B, V, 3)."""
-    B, J = A.shape[:2]
-    At = A.permute(0, 2, 1, 3).reshape(B * 3, J * 4)  # row 3b+i, column 4j+k = A[b, j, i, k]
-    return (At @ basis).reshape(B, 3, -1).transpose(1, 2)
+class SkinningBasis:
+    """Blocks of (joint ids, (4 J_b, V_b) basis), and the permutation that puts their vertices back
+    in order (None: one block of every vertex, in order)."""
+
+    def __init__(self, blocks: list, inverse: torch.Tensor | None):
+        self.blocks, self.inverse = blocks, inverse
+
+
+def skin_shared(basis: SkinningBasis, A: torch.Tensor) -> torch.Tensor:
+    """Skin a rest shape shared by the batch: its `skinning_basis`, (B, J, 3, 4) transforms -> (B, V, 3)."""
+    B = A.shape[0]
+    out = []
+    for joints, M in basis.blocks:
+        Ab = A if len(joints) == A.shape[1] else A.index_select(1, joints)
+        out.append(Ab.permute(0, 2, 1, 3).reshape(B * 3, -1) @ M)   # row 3b+i, column 4j+k = A[b, j, i, k]
+    posed = out[0] if basis.inverse is None else torch.cat(out, 1).index_select(1, basis.inverse)
+    return posed.reshape(B, 3, -1).transpose(1, 2)
