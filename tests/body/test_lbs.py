@@ -1,13 +1,11 @@
-"""Linear blend skinning: the chain's gradients against finite differences and smplx, and the
-block-split shared skinning against one dense GEMM."""
+"""Linear blend skinning: the chain's gradients against finite differences, and the block-split
+shared skinning against one dense GEMM (the body's gradients against smplx: test_parity.py)."""
 
 import numpy as np
 import torch
 
-from interact.body import BodyModel
 from interact.body.lbs import KinematicChain, skin_shared, skinning_basis
 from interact.body.rotations import axis_angle_to_matrix
-from tests.body.test_parity import random_params, reference
 
 
 def test_chain_gradcheck():
@@ -17,20 +15,6 @@ def test_chain_gradcheck():
     rot = axis_angle_to_matrix(torch.randn(2, 9, 3, generator=g, dtype=torch.float64)).requires_grad_(True)
     joints = torch.randn(2, 9, 3, generator=g, dtype=torch.float64).requires_grad_(True)
     assert torch.autograd.gradcheck(lambda r, j: chain(r, j), (rot, joints), eps=1e-6, atol=1e-7)
-
-
-def test_pose_and_shape_gradients_match_smplx(model_files):
-    path = model_files["smplh"]["npz"]
-    ours, ref = BodyModel.from_file(path, num_betas=10), reference("smplh", path, 4)
-    params = random_params("smplh", 4, seed=5)
-    grads = []
-    for model in (ours, ref):
-        leaves = {k: params[k].clone().requires_grad_(True) for k in ("body_pose", "right_hand_pose", "betas")}
-        out = model(**{**params, **leaves})
-        ((out.vertices ** 2).sum() + (out.joints[:, :22] ** 2).sum()).backward()
-        grads.append([leaves[k].grad for k in sorted(leaves)])
-    for a, b in zip(*grads):
-        torch.testing.assert_close(a, b, atol=1e-4, rtol=1e-4)
 
 
 def test_split_skinning_equals_dense():

@@ -78,17 +78,21 @@ def test_pkl_loads_without_chumpy_and_equals_npz(model_files, kind):
     torch.testing.assert_close(a(**params).vertices, b(**params).vertices, atol=1e-6, rtol=0)
 
 
-def test_gradients_match_smplx(model_files):
-    path = model_files["smpl"]["npz"]
-    ours, ref = BodyModel.from_file(path, num_betas=10), reference("smpl", path, 8)
-    params = random_params("smpl", 8, seed=11)
+@pytest.mark.parametrize("kind", ["smpl", "smplh"])
+def test_gradients_match_smplx(model_files, kind):
+    """Gradients in the pose, the fingers and the shape (through the rest joints of the chain)."""
+    path = model_files[kind]["npz"]
+    ours, ref = BodyModel.from_file(path, num_betas=10), reference(kind, path, 8)
+    params = random_params(kind, 8, seed=11)
+    names = [k for k in ("body_pose", "right_hand_pose", "betas") if k in params]
     grads = []
     for model in (ours, ref):
-        pose = params["body_pose"].clone().requires_grad_(True)
-        out = model(**{**params, "body_pose": pose})
-        (out.vertices ** 2).sum().backward()
-        grads.append(pose.grad)
-    torch.testing.assert_close(grads[0], grads[1], atol=1e-4, rtol=1e-4)
+        leaves = {k: params[k].clone().requires_grad_(True) for k in names}
+        out = model(**{**params, **leaves})
+        ((out.vertices ** 2).sum() + (out.joints[:, :22] ** 2).sum()).backward()
+        grads.append([leaves[k].grad for k in names])
+    for a, b in zip(*grads):
+        torch.testing.assert_close(a, b, atol=1e-4, rtol=1e-4)
 
 
 def test_shaped_body_subset_and_frozen_are_exact(model_files):
