@@ -18,8 +18,8 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from interact.body.lbs import (KinematicChain, blend_shapes, pose_features, skin, skin_shared, skinning_basis,
-                               vertices_to_joints)
+from interact.body.lbs import (KinematicChain, SkinningBasis, blend_shapes, pose_features, skin, skin_shared,
+                               skinning_basis, vertices_to_joints)
 from interact.body.model_file import ModelData, load_model_file
 from interact.body.rotations import axis_angle_to_matrix
 from interact.body.skeleton import JOINT_NAMES, POSE_LAYOUT
@@ -353,7 +353,7 @@ class ShapedBody:
         return torch.stack(self.xs, -1)
 
     @cached_property
-    def basis(self) -> torch.Tensor:
+    def basis(self) -> SkinningBasis:
         """Skinning basis of the shared rest shape (used when no pose blend shapes apply)."""
         x = torch.stack(self.xs, 1)
         x = x if self.pose_offset is None else x + self.pose_offset
@@ -380,7 +380,7 @@ class ShapedBody:
         J_rest = self.J_rest.expand(B, -1, -1)
         joints, R_world, A = self.model.chain(rotmats, J_rest)
         if self.posedirs is None and self.xs[0].shape[0] == 1:
-            verts = skin_shared(self.basis, A)  # rest shape shared by the batch: one GEMM
+            verts = skin_shared(self.basis, A)  # rest shape shared by the batch: a GEMM a block
         else:
             xs = self.xs
             if self.posedirs is not None:
