@@ -138,9 +138,10 @@ def skinning_basis(weights: torch.Tensor, v_rest: torch.Tensor) -> "SkinningBasi
     k = torch.arange(1, J, device=weights.device)[:, None]
     n2 = (r[None] < k).sum(1)                                       # (J-1,) vertices in the second block
     cost = (high[None] >= k).sum(1) * (V - n2) + (low[None] < k).sum(1) * n2
-    cost = torch.where((n2 > 0) & (n2 < V), cost, J * V)
-    best = int(cost.argmin()) if len(cost) else 0
-    second = r < best + 1 if len(cost) and int(cost[best]) < J * V else None
+    cost = torch.where((n2 > 0) & (n2 < V), cost, J * V)       # J * V: one block of every vertex
+    second = None
+    if len(cost) and int(cost.min()) < J * V:
+        second = r < int(cost.argmin()) + 1
     groups = [torch.arange(V, device=weights.device)] if second is None else \
         [torch.nonzero(~second).squeeze(1), torch.nonzero(second).squeeze(1)]
     blocks = []

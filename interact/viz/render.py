@@ -109,10 +109,8 @@ def render_frames(statics, frames: np.ndarray, faces: np.ndarray, rgb, views: Se
     items = _normalise(statics) if statics else []
     width, height = int(size[0]), int(size[1])
     moving = np.stack([_turn(np.asarray(v, dtype=np.float64), up) for v in frames])
-    rgb = np.asarray(rgb, dtype=np.float64)
-    rgb = rgb / 255.0 if rgb.max() > 1.0 else rgb
     return _draw("frames", [_arrays(m, c, up) for m, c in items], moving, np.asarray(faces, dtype=np.int32),
-                 rgb, _bbox_of(target, up), list(views), width, height)
+                 _solid(rgb, moving.shape[1]), _bbox_of(target, up), list(views), width, height)
 
 
 def _draw(name: str, *args):
@@ -172,12 +170,12 @@ def _centres_and_normals(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.nd
     return tri.mean(1), np.divide(n, norm, out=np.zeros_like(n), where=norm > 0)
 
 
-def draw_frames(statics, moving: np.ndarray, faces: np.ndarray, rgb, bbox: np.ndarray, views, width: int,
-                height: int) -> list[np.ndarray]:
-    """`render_frames`' pictures from the arrays of the static meshes and the (F, V, 3) frames."""
+def draw_frames(statics, moving: np.ndarray, faces: np.ndarray, colours: np.ndarray, bbox: np.ndarray, views,
+                width: int, height: int) -> list[np.ndarray]:
+    """`render_frames`' pictures from the arrays of the static meshes, the (F, V, 3) frames and
+    their (V, 3) colours."""
     import open3d as o3d
 
-    colours = np.ascontiguousarray(np.broadcast_to(rgb, moving.shape[1:]))
     body = _geometry(moving[0], faces, colours)
     pictures = []
     with _lit_window(width, height) as vis:
@@ -252,9 +250,7 @@ def _arrays(mesh, rgb, up: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     vertices = _turn(np.asarray(mesh.vertices, dtype=np.float64), up)
     faces = np.asarray(mesh.faces, dtype=np.int32)
     if rgb is not None:
-        colours = np.broadcast_to(np.asarray(rgb, dtype=np.float64), vertices.shape)
-        if colours.max() > 1.0:
-            colours = colours / 255.0
+        colours = _solid(rgb, len(vertices))
     elif mesh.visual.kind == "vertex":
         colours = np.asarray(mesh.visual.vertex_colors, dtype=np.float64)[:, :3] / 255.0
     else:  # face colours: one vertex per face corner so each face keeps its colour
@@ -263,6 +259,12 @@ def _arrays(mesh, rgb, up: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         faces = np.arange(len(vertices), dtype=np.int32).reshape(-1, 3)
         colours = np.repeat(fc, 3, axis=0)
     return vertices, faces, np.ascontiguousarray(colours)
+
+
+def _solid(rgb, n: int) -> np.ndarray:
+    """(n, 3) colours in [0, 1] of one colour `rgb`, given in [0, 1] or 0-255."""
+    rgb = np.asarray(rgb, dtype=np.float64)
+    return np.ascontiguousarray(np.broadcast_to(rgb / 255.0 if rgb.max() > 1.0 else rgb, (n, 3)))
 
 
 def _kept_faces(arrays, keep: np.ndarray):
