@@ -24,6 +24,7 @@ from interact.body.lbs import KinematicChain
 from interact.body.rotations import axis_angle_to_matrix, rot6d_to_matrix
 from interact.errors import InteractError
 from interact.optim.candidates import BODY_JOINTS
+from interact.text.pose.alignment import root_offset
 
 NAMES = ("self_penetration", "limits", "pose_reg", "prior", "hand_reg", "text", "alignment")
 
@@ -41,9 +42,13 @@ def available(config, device) -> bool:
 class Joints:
     """The world joints the terms read (the 22 body joints and the self-penetration capsules'
     ends), from the optimiser's parameters: the kinematic chain of those joints and their
-    ancestors alone, no vertex skinned. The other joints of the (B, J, 3) result are zero."""
+    ancestors alone, no vertex skinned. The other joints of the (B, J, 3) result are zero.
 
-    def __init__(self, problem):
+    With `copies`, the same chain call also poses the pose encoder's noisy copies of the pose
+    on the encoder's own skeleton (its rows after the bodies': one Rodrigues call and one chain
+    for both, not two of each), and returns them for `AlignmentModel.score_posed`."""
+
+    def __init__(self, problem, copies: int = 0):
         body = problem.body
         parents = np.asarray(body.parents)
         used = set(range(min(BODY_JOINTS, len(parents)))) | set(np.asarray(problem.self_contact.segments, int).ravel().tolist())
@@ -57,16 +62,41 @@ class Joints:
         self.keep = torch.as_tensor(keep, device=problem.device)
         self.body = body
         self.J_rest = body.shaped().J_rest[:, self.keep]
+        self.align = problem.align if copies > 0 else None
+        self.copies = copies
+        if self.align is not None:   # the encoder's 22 joints are the chain's first 22; the rest stay still
+            rest = self.J_rest.new_zeros(len(keep), 3)
+            rest[:BODY_JOINTS] = self.align.rest.to(rest)
+            self.align_rest = rest
+            self.still = torch.eye(3, device=problem.device).expand(len(keep) - BODY_JOINTS, 3, 3)
 
-    def __call__(self, params: dict) -> torch.Tensor:
+    def __call__(self, params: dict):
+        """(B, J, 3) world joints, and with `copies` the encoder's posed copies (rotations, roots,
+        joints) for `AlignmentModel.score_posed`, else None."""
         B = params["body_pose"].shape[0]
         p = {"body_pose": params["body_pose"]}
         if params.get("hands") is not None:
             p["left_hand_pose"], p["right_hand_pose"] = params["hands"][:, :45], params["hands"][:, 45:]
-        rot = axis_angle_to_matrix(self.body.full_pose(p, B)[:, self.keep])
-        rot = torch.cat([rot6d_to_matrix(params["orient6d"])[:, None], rot[:, 1:]], 1)
-        some = self.chain(rot, self.J_rest.expand(B, -1, -1))[0] + params["transl"][:, None]
-        return some.new_zeros(B, self.body.num_joints, 3).index_copy(1, self.keep, some)
+        local = self.body.full_pose(p, B)[:, self.keep[1:]]
+        root = rot6d_to_matrix(params["orient6d"])
+        if self.align is None:
+            rot = torch.cat([root[:, None], axis_angle_to_matrix(local)], 1)
+            some = self.chain(rot, self.J_rest.expand(B, -1, -1))[0] + params["transl"][:, None]
+            return self._scatter(some), None
+        n, K = self.copies * B, len(self.keep)
+        noisy = self.align.noisy(params["body_pose"], self.copies).reshape(n, BODY_JOINTS - 1, 3)
+        rot = axis_angle_to_matrix(torch.cat([local.reshape(-1, 3), noisy.reshape(-1, 3)]))
+        mine, theirs = rot[: B * (K - 1)].view(B, K - 1, 3, 3), rot[B * (K - 1):].view(n, BODY_JOINTS - 1, 3, 3)
+        roots = root.repeat(self.copies, 1, 1)
+        rot = torch.cat([torch.cat([root[:, None], mine], 1),
+                         torch.cat([roots[:, None], theirs, self.still.expand(n, -1, -1, -1)], 1)])
+        rest = torch.cat([self.J_rest.expand(B, -1, -1), self.align_rest.expand(n, -1, -1)])
+        posed = self.chain(rot, rest)[0]
+        copies = posed[B:, :BODY_JOINTS] + root_offset(self.align.rest, roots)
+        return self._scatter(posed[:B] + params["transl"][:, None]), (theirs, roots, copies)
+
+    def _scatter(self, some: torch.Tensor) -> torch.Tensor:
+        return some.new_zeros(some.shape[0], self.body.num_joints, 3).index_copy(1, self.keep, some)
 
 
 class _Terms:
@@ -77,7 +107,8 @@ class _Terms:
 
     def __init__(self, problem, config):
         self.problem, self.config = problem, config
-        self.joints = Joints(problem)
+        aligned = problem.align is not None and config.weights.alignment
+        self.joints = Joints(problem, config.alignment_copies if aligned else 0)
         self.state = None
 
     def stage(self, ids, moving, widths, fixed, seeds, relaxed) -> None:
@@ -93,7 +124,8 @@ class _Terms:
         with torch.set_grad_enabled(grad):
             x = x.detach().requires_grad_(grad)
             params = {**fixed, **dict(zip(moving, x.split(widths, 1)))}
-            terms = objective.joint_terms(self.joints(params), params, seeds, relaxed)
+            joints, copies = self.joints(params)
+            terms = objective.joint_terms(joints, params, seeds, relaxed, copies)
             if grad:
                 objective.total(terms).sum().backward()
         return torch.stack([terms[n].detach() for n in NAMES], 1), (x.grad if grad else None)

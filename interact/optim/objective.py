@@ -273,8 +273,9 @@ class Objective:
         return terms
 
     def joint_terms(self, joints: torch.Tensor, params: dict, seed_pose: torch.Tensor,
-                    relaxed_hands: torch.Tensor | None) -> dict[str, torch.Tensor]:
-        """The terms of `joint_terms.NAMES`: they read only the joints and the pose."""
+                    relaxed_hands: torch.Tensor | None, copies: tuple | None = None) -> dict[str, torch.Tensor]:
+        """The terms of `joint_terms.NAMES`: they read only the joints and the pose. `copies`: the
+        pose encoder's noisy copies already posed (`joint_terms.Joints`), else it poses its own."""
         body_pose = params["body_pose"]
         zero = body_pose.new_zeros(body_pose.shape[0])
         terms = {"self_penetration": self.p.self_contact(joints) if self.w.self_penetration else zero,
@@ -287,9 +288,12 @@ class Objective:
         if relaxed_hands is not None and "hands" in params:
             terms["hand_reg"] = ((params["hands"] - relaxed_hands) ** 2).sum(1)
         if self.p.align is not None and self.w.alignment:
-            terms["alignment"] = 1.0 - self.p.align.score(body_pose, self.p.align_text,
-                                                          global_orient=rot6d_to_matrix(params["orient6d"]),
-                                                          copies=self.cfg.alignment_copies)
+            if copies is None:
+                score = self.p.align.score(body_pose, self.p.align_text, global_orient=rot6d_to_matrix(params["orient6d"]),
+                                           copies=self.cfg.alignment_copies)
+            else:
+                score = self.p.align.score_posed(*copies, self.p.align_text, self.cfg.alignment_copies)
+            terms["alignment"] = 1.0 - score
         return terms
 
     @staticmethod

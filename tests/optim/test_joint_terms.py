@@ -10,6 +10,7 @@ import pytest
 import torch
 
 from interact.body import BodyModel
+from interact.body.rotations import rot6d_to_matrix
 from interact.errors import InteractError
 from interact.optim.candidates import initial_candidates
 from interact.optim.config import OptimConfig
@@ -44,9 +45,24 @@ def test_joints_are_the_bodys(problem, start):
     joints = Joints(problem)
     keep = joints.keep
     assert set(range(22)) <= set(keep.tolist()) and len(keep) < problem.body.num_joints
-    ours = joints(params)
+    ours, copies = joints(params)
+    assert copies is None
     theirs = _pose(problem.body.shaped(), params).joints
     assert torch.allclose(ours[:, keep], theirs[:, keep], atol=1e-6)
+
+
+def test_the_encoders_copies_posed_in_the_same_chain_score_as_the_encoder_alone(problem, start):
+    params = start[0]
+    joints = Joints(problem, copies=3)
+    torch.manual_seed(7)
+    ours, copies = joints(params)
+    assert copies[0].shape == (12, 21, 3, 3) and copies[2].shape == (12, 22, 3)
+    assert torch.equal(ours, Joints(problem)(params)[0])          # the bodies' rows are the same
+    score = problem.align.score_posed(*copies, problem.align_text, 3)
+    torch.manual_seed(7)   # the same noise, drawn by the encoder itself, posed on its own chain
+    alone = problem.align.score(params["body_pose"], problem.align_text,
+                                global_orient=rot6d_to_matrix(params["orient6d"]), copies=3)
+    assert torch.allclose(score, alone, atol=1e-6) and float(score.std()) > 0
 
 
 def test_second_process_answers_as_this_one(problem, start):

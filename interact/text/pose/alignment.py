@@ -60,8 +60,13 @@ def forward_kinematics(rest: torch.Tensor, rotmats: torch.Tensor, root: torch.Te
     B = rotmats.shape[0]
     rot = torch.cat([root[:, None], rotmats], 1)
     joints, _, _ = _CHAIN(rot, rest.expand(B, -1, -1))
-    # the chain rotates the root about its own rest position; this model rotates it about the origin
-    return joints + (torch.einsum("bij,j->bi", root, rest[0]) - rest[0])[:, None]
+    return joints + root_offset(rest, root)
+
+
+def root_offset(rest: torch.Tensor, root: torch.Tensor) -> torch.Tensor:
+    """(B, 1, 3) what joints from a kinematic chain (which rotates the root about its own rest
+    position) need added for this model, which rotates the root about the origin."""
+    return (torch.einsum("bij,j->bi", root, rest[0]) - rest[0])[:, None]
 
 
 def heading_frame(joints: torch.Tensor) -> torch.Tensor:
@@ -170,16 +175,34 @@ class AlignmentModel:
 
         Differentiable in body_pose; copies=0 scores the pose itself (only for diagnostics).
         """
-        t = torch.as_tensor(np.asarray(text_embedding), dtype=body_pose.dtype, device=body_pose.device) \
-            if not torch.is_tensor(text_embedding) else text_embedding.to(body_pose)
-        t = F.normalize(t.reshape(-1, t.shape[-1]), dim=-1)
-        B = body_pose.shape[0]
         if copies <= 0:
-            return (self.embed(body_pose, global_orient) * t).sum(-1)
-        noise = torch.randn((copies, B, body_pose.shape[1]), generator=generator, dtype=body_pose.dtype,
-                            device=body_pose.device) * sigma
-        bp = (body_pose[None] + noise).reshape(copies * B, -1)
+            return (self.embed(body_pose, global_orient) * self._text(text_embedding, body_pose)).sum(-1)
+        B = body_pose.shape[0]
+        rot = axis_angle_to_matrix(self.noisy(body_pose, copies, sigma, generator).reshape(copies * B, 21, 3))
         go = None if global_orient is None else \
             global_orient[None].expand(copies, *global_orient.shape).reshape(copies * B, *global_orient.shape[1:])
-        e = self.embed(bp, go).reshape(copies, B, -1)
-        return (e * t[None]).sum(-1).mean(0)
+        root = self._root(go, copies * B, body_pose.dtype, body_pose.device)
+        return self.score_posed(rot, root, forward_kinematics(self.rest, rot, root), text_embedding, copies)
+
+    @staticmethod
+    def noisy(body_pose: torch.Tensor, copies: int, sigma: float = 0.12,
+              generator: torch.Generator | None = None) -> torch.Tensor:
+        """(copies, B, 63) the noisy copies `score` averages over: Gaussian noise of `sigma` radians
+        on every axis-angle component."""
+        noise = torch.randn((copies, *body_pose.shape), generator=generator, dtype=body_pose.dtype,
+                            device=body_pose.device) * sigma
+        return body_pose[None] + noise
+
+    def score_posed(self, rot: torch.Tensor, root: torch.Tensor, joints: torch.Tensor, text_embedding,
+                    copies: int) -> torch.Tensor:
+        """`score` of noisy copies already posed: their local rotations (copies*B, 21, 3, 3), root
+        rotations (copies*B, 3, 3) and this model's skeleton posed (copies*B, 22, 3), copy-major.
+        (A caller that runs a kinematic chain anyway poses the copies in the same call.)"""
+        e = self.encoder(pose_features(rot, root, joints))
+        return (e.reshape(copies, -1, e.shape[-1]) * self._text(text_embedding, e)[None]).sum(-1).mean(0)
+
+    @staticmethod
+    def _text(text_embedding, like: torch.Tensor) -> torch.Tensor:
+        t = torch.as_tensor(np.asarray(text_embedding), dtype=like.dtype, device=like.device) \
+            if not torch.is_tensor(text_embedding) else text_embedding.to(like)
+        return F.normalize(t.reshape(-1, t.shape[-1]), dim=-1)
