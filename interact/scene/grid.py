@@ -70,23 +70,15 @@ class SDFGrid:
         """Trilinear lookup for the points inside the grid box, the distance to the object's bounds
         for the rest."""
         u = torch.addmm(e["b"], e["At"], pt)                # normalised grid coordinates, [-1, 1] on the box
-        a = u.abs()
-        inside = (torch.maximum(torch.maximum(a[0], a[1]), a[2]) <= 1.0).nonzero().squeeze(1)
-        d = [(u[i] - u[i].clamp(e["lo_f"][i], e["hi_f"][i])).mul_(e["half_f"][i]) for i in range(3)]
-        out = torch.addcmul(torch.addcmul(d[0] * d[0], d[1], d[1]), d[2], d[2]).sqrt_()   # metric offset
-        gu = None
-        if grad:   # outside the box: d|offset|/du = offset * half / |offset|
-            inv = out.clamp_min(1e-12).reciprocal()
-            gu = torch.stack([d[i].mul_(inv).mul_(e["half_f"][i]) for i in range(3)])
+        inside = (u.abs().amax(0) <= 1.0).nonzero().squeeze(1)
+        d = (u - u.clamp(e["lo"], e["hi"])).mul_(e["half"])   # metric offset from the object's bounds
+        out = d.square().sum(0).sqrt_()
+        gu = d.mul_(out.clamp_min(1e-12).reciprocal()).mul_(e["half"]) if grad else None   # d|offset|/du
         if len(inside):
-            grid = u[:, inside].T.contiguous().view(1, -1, 1, 1, 3)
-            out.index_copy_(0, inside, F.grid_sample(e["vol"], grid, mode="bilinear", padding_mode="border",
-                                                     align_corners=True).view(-1))
+            v, g_in = _trilinear(u[:, inside], e, grad)
+            out.index_copy_(0, inside, v)
             if grad:
-                _, g_in = torch.ops.aten.grid_sampler_3d_backward(
-                    torch.ones(1, 1, len(inside), 1, 1, dtype=u.dtype, device=u.device), e["vol"], grid, 0, 1, True,
-                    [False, True])
-                gu.index_copy_(1, inside, g_in.view(-1, 3).T)
+                gu.index_copy_(1, inside, g_in)
         return out, (e["A"] @ gu if grad else None)
 
     @staticmethod
@@ -119,8 +111,6 @@ class SDFGrid:
         scale = 2.0 / (hi - lo)
         A = R * scale[None, :]                      # world -> local (p - t) @ R, then normalise
         b = (-(t @ R) - lo) * scale - 1.0
-        # stored [z, y, x] so that grid_sample's (x, y, z) coordinates index it directly
-        vol = torch.as_tensor(np.ascontiguousarray(np.transpose(g.values, (2, 1, 0))), dtype=self.dtype)
         # the object's bounds in normalised coordinates: each face moved in by its least value
         v = np.asarray(g.values)
         faces_lo = np.array([v[0].min(), v[:, 0].min(), v[:, :, 0].min()])
@@ -128,9 +118,9 @@ class SDFGrid:
         lo_in = np.minimum(-1.0 + np.clip(faces_lo, 0.0, None) * scale, 0.0)
         hi_in = np.maximum(1.0 - np.clip(faces_hi, 0.0, None) * scale, lo_in)
         as_t = lambda a: torch.as_tensor(a, dtype=self.dtype, device=self.device)  # noqa: E731
-        return dict(vol=vol[None, None].to(self.device), A=as_t(A), At=as_t(A.T), b=as_t(b)[:, None],
-                    half_f=(1.0 / scale).tolist(), lo_f=lo_in.tolist(), hi_f=hi_in.tolist(),
-                    spacing=np.asarray(g.spacing, float))
+        return dict(A=as_t(A), At=as_t(A.T), b=as_t(b)[:, None], half=as_t(1.0 / scale)[:, None],
+                    lo=as_t(lo_in)[:, None], hi=as_t(hi_in)[:, None], spacing=np.asarray(g.spacing, float),
+                    **_atlas(v, self.dtype, self.device))
 
     def numpy(self, points: np.ndarray, chunk: int = 1_000_000) -> np.ndarray:
         """Evaluate on a numpy array (N,3) or (...,3) without gradients; returns float32 numpy."""
@@ -163,12 +153,48 @@ class SDFGrid:
 
     @property
     def nbytes(self) -> int:
-        return sum(g["vol"].numel() * g["vol"].element_size() for g in self._grids)
+        return sum(g["atlas"].numel() * g["atlas"].element_size() for g in self._grids)
 
     def __repr__(self) -> str:
         t = self.num_terms
         return (f"SDFGrid(grids={t['grids']}, boxes={t['boxes']}, planes={t['planes']}, "
                 f"{self.nbytes / 2**20:.1f} MiB, device={self.device})")
+
+
+def _atlas(values: np.ndarray, dtype, device) -> dict:
+    """A voxel grid's (nx, ny, nz) samples as one image of its z slices stacked (each slice's last
+    row repeated below it), for `_trilinear`: two bilinear lookups of that image are the CPU's
+    fast 2-D kernel, where one trilinear lookup of the volume is its several times slower 3-D one."""
+    vol = np.transpose(values, (2, 1, 0))                                    # [z, y, x]
+    vol = np.concatenate([vol, vol[-1:]], 0) if vol.shape[0] == 1 else vol   # two slices to blend at least
+    vol = np.concatenate([vol, vol[:, -1:]], 1)                              # a row of margin per slice
+    D, H1, W = vol.shape
+    rows = D * H1 - 1
+    return dict(atlas=torch.as_tensor(np.ascontiguousarray(vol.reshape(1, 1, D * H1, W)), dtype=dtype, device=device),
+                tri=(0.5 * (D - 1), D - 2, 2.0 * H1 / rows, (H1 - 2) / rows, (H1 - 2) / rows - 1.0))
+
+
+def _trilinear(u: torch.Tensor, e: dict, grad: bool):
+    """Trilinear values at (3, n) normalised coordinates inside a grid (`grid_sample` of the volume,
+    align_corners=True) from its slice atlas, and with `grad` their (3, n) gradient in u. A point
+    blends its two slices' bilinear values by its height between them; the slices' rows lie in
+    one image, so a point's row there is its slice's offset plus its row within the slice."""
+    half_z, top, per_slice, cy, c0 = e["tri"]
+    z = u[2].mul(half_z).add_(half_z)
+    z0 = z.floor().clamp_(0, top)
+    fz = z.sub_(z0)
+    y0 = torch.add(u[1].mul(cy).add_(c0), z0, alpha=per_slice)   # the row in slice z0, normalised
+    gy = torch.stack([y0, y0 + per_slice])
+    grid = torch.stack([u[0].expand_as(gy), gy], -1).view(1, 1, -1, 2)
+    s = F.grid_sample(e["atlas"], grid, mode="bilinear", padding_mode="border", align_corners=True).view(2, -1)
+    out = torch.lerp(s[0], s[1], fz)
+    if not grad:
+        return out, None
+    _, g = torch.ops.aten.grid_sampler_2d_backward(s.new_ones(1, 1, 1, grid.shape[2]), e["atlas"], grid, 0, 1, True,
+                                                   [False, True])
+    g = g.view(2, -1, 2)
+    gxy = torch.lerp(g[0], g[1], fz[:, None])
+    return out, torch.stack([gxy[:, 0], gxy[:, 1] * cy, (s[1] - s[0]) * half_z])
 
 
 def _planes(points: torch.Tensor, dtype) -> torch.Tensor:

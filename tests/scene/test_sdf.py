@@ -107,6 +107,25 @@ def test_torch_gradient_matches_finite_differences(shapes):
     assert torch.allclose(x.grad.norm(dim=-1), torch.ones(3), atol=0.02)
 
 
+@pytest.mark.parametrize("shape", [(7, 5, 9), (1, 4, 3), (6, 1, 2), (3, 3, 1)])
+def test_slice_atlas_is_the_trilinear_lookup_of_the_volume(shape):
+    """Two bilinear lookups of the stacked slices are grid_sample's trilinear lookup of the volume
+    (align_corners=True), its values and gradient, inside the box and on its faces."""
+    from interact.scene.grid import _atlas, _trilinear
+
+    values = RNG.normal(size=shape)
+    u = torch.tensor(RNG.uniform(-1, 1, (3, 200)), dtype=torch.float64)
+    u[:, :3] = torch.tensor([[-1.0, 1.0, 1.0], [1.0, -1.0, 1.0], [1.0, 1.0, -1.0]])   # corners of the box
+    got, grad = _trilinear(u, _atlas(values, torch.float64, "cpu"), True)
+    vol = torch.tensor(np.transpose(values, (2, 1, 0)).copy())[None, None]
+    q = u.T.clone().view(1, -1, 1, 1, 3).requires_grad_(True)
+    want = F.grid_sample(vol, q, mode="bilinear", padding_mode="border", align_corners=True).view(-1)
+    want.sum().backward()
+    assert torch.allclose(got, want, atol=1e-12)
+    inner = u.abs().amax(0) < 1   # on a face the 3-D kernel's border clamp zeroes the gradient across it
+    assert torch.allclose(grad[:, inner], q.grad.view(-1, 3).T[:, inner], atol=1e-10)
+
+
 def test_outside_grid_is_a_growing_bound_not_a_clamp(shapes):
     grid = shapes.part_grid("box.mesh")
     g = _object_grid(shapes, "box")
