@@ -42,9 +42,12 @@ class KinematicChain:
     """Forward kinematics batched by tree depth.
 
     Joints are renumbered level by level; a joint's parent is always on the previous level, so
-    each level reads its parents' world transforms (3x4) from the previous level's block with one
-    gather and composes them with the joints' homogeneous local transforms (4x4) in one batched
-    matmul: two small ops per level, forward, and few more backward.
+    each level reads its parents' world transforms (3x4) from the previous level's block and
+    composes them with the joints' homogeneous local transforms (4x4) in one batched matmul. The
+    read is no op where a level's joints follow their parents one to one (a finger's next
+    segment), a slice where they follow a run of them, a broadcast where each parent has the same
+    number of children (a wrist's five fingers), and a gather only otherwise: a gather's backward
+    pass scatters into a zero tensor, the others' do not.
     """
 
     def __init__(self, parents: np.ndarray):
@@ -60,6 +63,7 @@ class KinematicChain:
             where = {j: i for i, j in enumerate(prev)}
             parent_in_prev.append([where[p] for p in parents[lvl]])
         self._host = dict(parents=parents[1:], order=order, inverse=rank, pp=parent_in_prev)
+        self._reads = [_read(pp, len(prev)) for pp, prev in zip(parent_in_prev, self.levels[:-1])]
         self._on: dict = {}
 
     def _index(self, device) -> dict:
@@ -84,9 +88,18 @@ class KinematicChain:
         local = torch.cat([torch.cat([rotmats, rel[..., None]], -1), bottom], -2)[:, ix["order"]]   # (B,J,4,4)
         prev = local[:, :1, :3]                      # the root's world transform is its local one
         parts, start = [prev], 1
-        for pp in ix["pp"]:
+        for read, pp in zip(self._reads, ix["pp"]):
             stop = start + len(pp)
-            prev = prev[:, pp] @ local[:, start:stop]
+            if read is None:
+                parent = prev
+            elif isinstance(read, slice):
+                parent = prev[:, read]
+            elif isinstance(read, tuple):
+                run, r = read
+                parent = prev[:, run, None].expand(-1, -1, r, -1, -1).reshape(B, stop - start, 3, 4)
+            else:
+                parent = prev[:, pp]
+            prev = parent @ local[:, start:stop]
             parts.append(prev)
             start = stop
         world = torch.cat(parts, 1)[:, ix["inverse"]]  # (B, J, 3, 4)
@@ -95,6 +108,19 @@ class KinematicChain:
         t_skin = posed_joints - (R_world @ joints[..., None]).squeeze(-1)
         A = torch.cat([R_world, t_skin[..., None]], dim=-1)
         return posed_joints, R_world, A
+
+
+def _read(pp: list[int], n_prev: int):
+    """How a level reads its parents (`pp`: each joint's parent within the previous level of
+    `n_prev`): None (all of them, in order), a slice (a run of them), (run, r) (each of a run
+    r times in a row), or "gather"."""
+    pp = np.asarray(pp)
+    a, m = int(pp[0]), int(pp.max() - pp[0] + 1)
+    if not len(pp) % m and np.array_equal(pp, np.repeat(np.arange(a, a + m), len(pp) // m)):
+        if len(pp) == m:
+            return None if m == n_prev else slice(a, a + m)
+        return slice(a, a + m), len(pp) // m
+    return "gather"
 
 
 def skin(weights_t: torch.Tensor, A: torch.Tensor, xs: tuple[torch.Tensor, torch.Tensor, torch.Tensor]) -> torch.Tensor:
