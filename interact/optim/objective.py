@@ -148,6 +148,7 @@ class Objective:
             mass = vertex_masses(problem.body, vertex_ids)
             self.mass = torch.as_tensor(mass / mass.sum(), dtype=torch.float32, device=dev)
         self.directions = DIRECTIONS.to(dev)
+        self._weights: dict = {}   # term names -> their weights, as `total` reads them
         self.limits = joint_limits(dev)
         self.prior = pose_prior(str(dev), problem.placed_joints) if self.w.prior > 0 else None
         # the torso stays near vertical for upright postures and for a back leaning against something
@@ -322,4 +323,10 @@ class Objective:
         return (torch.relu(com @ self.directions.T - reach + BALANCE_MARGIN) ** 2).sum(1)
 
     def total(self, terms: dict[str, torch.Tensor]) -> torch.Tensor:
-        return sum(getattr(self.w, name) * value for name, value in terms.items())
+        """(B,) the weighted sum of the (B,) terms: one product with the weights, not one a term."""
+        values = torch.stack(list(terms.values()), 1)
+        key = (tuple(terms), values.dtype)
+        if key not in self._weights:
+            self._weights[key] = torch.tensor([float(getattr(self.w, n)) for n in key[0]], dtype=values.dtype,
+                                              device=values.device)
+        return values @ self._weights[key]
