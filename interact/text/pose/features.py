@@ -5,7 +5,7 @@ The body's own axes come from the pose (`interact.body.facing`), never from a fi
   left    = hips + shoulders, right -> left
   up      = pelvis -> neck, made orthogonal to `left`        (the torso's long axis)
   forward = left x up                                        (the chest normal)
-  left_h, forward_h: the same, flattened onto the floor plane (the heading)
+  forward_h = forward flattened onto the floor plane (the heading)
 The floor is the lowest joint (so a pose is judged the same wherever it stands); distances scale
 with the body's leg length (1.0 for a 0.78 m SMPL-sized leg).
 
@@ -17,6 +17,7 @@ temperature and whether thresholds scale with the body.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Callable
 
 import torch
@@ -28,6 +29,10 @@ from interact.body.skeleton import SMPL_JOINT
 JOINT = SMPL_JOINT
 _LIMB_JOINTS = ("hip", "knee", "ankle", "foot", "shoulder", "elbow", "wrist")
 SIDE_JOINT = {s: {k: JOINT[f"{s}_{k}"] for k in _LIMB_JOINTS} for s in SIDES}
+
+# the two segments of each leg, hip to knee and knee to ankle: their lengths set the body's scale
+_LEG_TOPS = [SIDE_JOINT[s][k] for s in SIDES for k in ("hip", "knee")]
+_LEG_ENDS = [SIDE_JOINT[s][k] for s in SIDES for k in ("knee", "ankle")]
 
 # temperatures of the soft comparisons
 T_ANG = 7.0   # degrees
@@ -67,27 +72,32 @@ class Features:
         j = joints[:, :22].float()
         self.j = j
         self.B = j.shape[0]
-        z = torch.zeros(3, dtype=j.dtype, device=j.device)
-        z[2] = 1.0
-        self.world_up = z
         J = JOINT
-        left = across(j, J)
-        self.left = unit(left)
+        self._across = across(j, J)
+        self.left = unit(self._across)
         spine = j[:, J["neck"]] - j[:, J["pelvis"]]
         spine = spine - (spine * self.left).sum(-1, keepdim=True) * self.left
         self.up = unit(spine)
         self.forward = forward(self.left, self.up)
-        left_h = left.clone()
-        left_h = left_h - (left_h @ z)[:, None] * z
-        self.left_h = unit(left_h)
-        self.forward_h = forward(self.left_h, z.expand_as(self.left_h))
-        self.height = j[..., 2]
-        self.floor = j[..., 2].min(dim=1).values
-        L, R = SIDE_JOINT["left"], SIDE_JOINT["right"]
-        leg = norm(j[:, L["hip"]] - j[:, L["knee"]]) + norm(j[:, L["knee"]] - j[:, L["ankle"]])
-        leg = leg + norm(j[:, R["hip"]] - j[:, R["knee"]]) + norm(j[:, R["knee"]] - j[:, R["ankle"]])
-        self.scale = (leg / 2 / 0.78).detach()
         self._cache: dict = {}
+
+    # --- what only some quantities read: worked out on first use -------------------------------
+    @cached_property
+    def forward_h(self) -> torch.Tensor:
+        """The heading: `forward` flattened onto the floor (from `left` flattened)."""
+        flat = torch.cat([self._across[:, :2], torch.zeros_like(self._across[:, 2:])], 1)
+        return forward(unit(flat))
+
+    @cached_property
+    def floor(self) -> torch.Tensor:
+        """(B,) the lowest joint's height."""
+        return self.j[..., 2].amin(1)
+
+    @cached_property
+    def scale(self) -> torch.Tensor:
+        """(B,) the body's leg length over an SMPL-sized leg's 0.78 m (no gradient)."""
+        with torch.no_grad():
+            return norm(self.j[:, _LEG_TOPS] - self.j[:, _LEG_ENDS]).sum(1) / 2 / 0.78
 
     # --- small functions ---------------------------------------------------------------------
     def p(self, joint: int | str) -> torch.Tensor:
