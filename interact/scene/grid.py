@@ -170,8 +170,13 @@ def _atlas(values: np.ndarray, dtype, device) -> dict:
     vol = np.concatenate([vol, vol[:, -1:]], 1)                              # a row of margin per slice
     D, H1, W = vol.shape
     rows = D * H1 - 1
-    return dict(atlas=torch.as_tensor(np.ascontiguousarray(vol.reshape(1, 1, D * H1, W)), dtype=dtype, device=device),
-                tri=(0.5 * (D - 1), D - 2, 2.0 * H1 / rows, (H1 - 2) / rows, (H1 - 2) / rows - 1.0))
+    per_slice = 2.0 * H1 / rows        # normalised rows from one slice to the next
+    cy = (H1 - 2) / rows               # normalised rows per normalised y within a slice
+    as_t = lambda a: torch.as_tensor(a, dtype=dtype, device=device)  # noqa: E731
+    return dict(atlas=as_t(np.ascontiguousarray(vol.reshape(1, 1, D * H1, W))),
+                # u (normalised grid coordinates) -> x as is, the row within slice 0, the z index
+                tri_a=as_t([[1.0], [cy], [0.5 * (D - 1)]]), tri_b=as_t([[0.0], [cy - 1.0], [0.5 * (D - 1)]]),
+                tri_step=as_t([[[0.0, 0.0]], [[0.0, per_slice]]]), tri=(D - 2, per_slice, cy, 0.5 * (D - 1)))
 
 
 def _trilinear(u: torch.Tensor, e: dict, grad: bool):
@@ -179,13 +184,13 @@ def _trilinear(u: torch.Tensor, e: dict, grad: bool):
     align_corners=True) from its slice atlas, and with `grad` their (3, n) gradient in u. A point
     blends its two slices' bilinear values by its height between them; the slices' rows lie in
     one image, so a point's row there is its slice's offset plus its row within the slice."""
-    half_z, top, per_slice, cy, c0 = e["tri"]
-    z = u[2].mul(half_z).add_(half_z)
+    top, per_slice, cy, half_z = e["tri"]
+    w = torch.addcmul(e["tri_b"], u, e["tri_a"])
+    z = w[2]
     z0 = z.floor().clamp_(0, top)
-    fz = z.sub_(z0)
-    y0 = torch.add(u[1].mul(cy).add_(c0), z0, alpha=per_slice)   # the row in slice z0, normalised
-    gy = torch.stack([y0, y0 + per_slice])
-    grid = torch.stack([u[0].expand_as(gy), gy], -1).view(1, 1, -1, 2)
+    fz = z - z0
+    xy = torch.stack([w[0], torch.add(w[1], z0, alpha=per_slice)], -1)     # in slice z0
+    grid = (xy + e["tri_step"]).view(1, 1, -1, 2)                          # in slices z0 and z0 + 1
     s = F.grid_sample(e["atlas"], grid, mode="bilinear", padding_mode="border", align_corners=True).view(2, -1)
     out = torch.lerp(s[0], s[1], fz)
     if not grad:
