@@ -64,6 +64,7 @@ class KinematicChain:
             parent_in_prev.append([where[p] for p in parents[lvl]])
         self._host = dict(parents=parents[1:], order=order, inverse=rank, pp=parent_in_prev)
         self._reads = [_read(pp, len(prev)) for pp, prev in zip(parent_in_prev, self.levels[:-1])]
+        self._sizes = [len(level) for level in self.levels]
         self._on: dict = {}
 
     def _index(self, device) -> dict:
@@ -85,27 +86,31 @@ class KinematicChain:
         B, J = rotmats.shape[:2]
         rel = torch.cat([joints[:, :1], joints[:, 1:] - joints[:, ix["parents"]]], 1)
         bottom = rotmats.new_tensor([0.0, 0.0, 0.0, 1.0]).expand(B, J, 1, 4)
-        local = torch.cat([torch.cat([rotmats, rel[..., None]], -1), bottom], -2)[:, ix["order"]]   # (B,J,4,4)
-        prev = local[:, :1, :3]                      # the root's world transform is its local one
-        parts, start = [prev], 1
-        for read, pp in zip(self._reads, ix["pp"]):
-            stop = start + len(pp)
+        # level-major (J, B, 4, 4): each level's block is contiguous, and (n, B) rows are one batch of bmm
+        local = torch.cat([torch.cat([rotmats, rel[..., None]], -1), bottom], -2).transpose(0, 1)[ix["order"]]
+        root, *blocks = local.split(self._sizes)    # one node backward, not a zero-padded slice a level
+        prev = root[..., :3, :].reshape(B, 3, 4)   # the root's world transform is its local one
+        parts = [prev]
+        for read, pp, block in zip(self._reads, ix["pp"], blocks):
             if read is None:
                 parent = prev
-            elif isinstance(read, slice):
-                parent = prev[:, read]
-            elif isinstance(read, tuple):
-                run, r = read
-                parent = prev[:, run, None].expand(-1, -1, r, -1, -1).reshape(B, stop - start, 3, 4)
             else:
-                parent = prev[:, pp]
-            prev = parent @ local[:, start:stop]
+                levels = prev.view(-1, B, 3, 4)
+                if isinstance(read, slice):
+                    parent = levels[read]
+                elif isinstance(read, tuple):
+                    run, r = read
+                    parent = levels[run, None].expand(-1, r, -1, -1, -1)
+                else:
+                    parent = levels[pp]
+                parent = parent.reshape(-1, 3, 4)
+            prev = torch.bmm(parent, block.view(-1, 4, 4))
             parts.append(prev)
-            start = stop
-        world = torch.cat(parts, 1)[:, ix["inverse"]]  # (B, J, 3, 4)
-        R_world, posed_joints = world[..., :3], world[..., 3]
+        world = torch.cat(parts).view(J, B, 3, 4)[ix["inverse"]].transpose(0, 1)  # (B, J, 3, 4)
+        R_world, posed_joints = world.split([3, 1], -1)
+        posed_joints = posed_joints.squeeze(-1)
         # Skinning transform: x -> R_world (x - J_rest) + posed_joint
-        t_skin = posed_joints - (R_world @ joints[..., None]).squeeze(-1)
+        t_skin = posed_joints - (R_world * joints[..., None, :]).sum(-1)
         A = torch.cat([R_world, t_skin[..., None]], dim=-1)
         return posed_joints, R_world, A
 
