@@ -150,7 +150,7 @@ class JointTerms:
 
     def answer(self) -> tuple[dict[str, torch.Tensor], torch.Tensor | None]:
         values, g = self.terms(*self.question)
-        return {n: values[:, k] for k, n in enumerate(NAMES)}, g
+        return dict(zip(NAMES, values.unbind(1))), g
 
     def close(self) -> None:
         pass
@@ -194,7 +194,7 @@ class JointTermsProcess:
             raise InteractError(f"the joint-terms process failed: {reply}")
         (B, D), grad = self.question
         values = self.values[:B].clone()
-        return {n: values[:, k] for k, n in enumerate(NAMES)}, (self.grad[:B, :D].clone() if grad else None)
+        return dict(zip(NAMES, values.unbind(1))), (self.grad[:B, :D].clone() if grad else None)
 
     def close(self) -> None:
         try:

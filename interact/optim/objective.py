@@ -67,7 +67,7 @@ STILL = frozenset({"head", "forehead", "eyes", "mouth", "chin", "crown", "ear", 
 
 
 def softmin(x: torch.Tensor, tau: float, dim: int = -1) -> torch.Tensor:
-    return -tau * torch.logsumexp(-x / tau, dim=dim)
+    return torch.logsumexp(x / -tau, dim=dim) * -tau
 
 
 def contact_queries(t, pts: torch.Tensor) -> list:
@@ -197,7 +197,7 @@ class Objective:
         B = verts.shape[0]
         zero = verts.new_zeros(B)
         d_scene = self.p.scene_grid(verts, sparse_grad=True)   # (B, n): read near surfaces and at the closest
-        terms = {"penetration": torch.relu(self.margin - d_scene).sum(1) / verts.shape[1] * 100.0}
+        terms = {"penetration": torch.relu(self.margin - d_scene).sum(1) * (100.0 / verts.shape[1])}
         contact, on_surface = zero, zero
         options = {}   # group -> option -> (B,) cost: one option of each group touches, the cheapest
         kept = self.kept
@@ -258,7 +258,8 @@ class Objective:
         terms["floating"] = torch.relu(d_scene.amin(1)) ** 2
         # gravity: the body's potential energy (mean vertex height); what no contact holds up
         # rests on whatever is below it. Strongest lying down, where nothing else keeps limbs down.
-        terms["gravity"] = verts[..., 2].mean(1) * (5.0 if self.p.posture == "lying" else 1.0)
+        gravity = verts.mean(1)[:, 2]
+        terms["gravity"] = gravity * 5.0 if self.p.posture == "lying" else gravity
         if self.mass is not None:
             terms["balance"] = self.balance(verts)
         else:
