@@ -148,7 +148,7 @@ class Objective:
             mass = vertex_masses(problem.body, vertex_ids)
             self.mass = torch.as_tensor(mass / mass.sum(), dtype=torch.float32, device=dev)
         self.directions = DIRECTIONS.to(dev)
-        self._weights: dict = {}   # term names -> their weights, as `total` reads them
+        self._weights: dict = {}   # (term names, dtype) -> their weights, as `total` reads them
         self.limits = joint_limits(dev)
         self.prior = pose_prior(str(dev), problem.placed_joints) if self.w.prior > 0 else None
         # the torso stays near vertical for upright postures and for a back leaning against something

@@ -1,8 +1,9 @@
 """`SDFGrid`: a differentiable scene (or part) SDF in torch, the minimum over terms.
 
-Terms: voxel grids in their object's frame (trilinear, `grid_sample` with `align_corners=True`,
-so the samples sit on the grid box's corners as in PROX), exact boxes (walls) and planes (the
-floor). Only the points inside a grid's box are looked up: outside it a grid term is the
+Terms: voxel grids in their object's frame (trilinear as `grid_sample` with `align_corners=True`
+reads them, so the samples sit on the grid box's corners as in PROX; looked up as two bilinear
+lookups of the grid's z slices stacked in one image, `_trilinear`), exact boxes (walls) and
+planes (the floor). Only the points inside a grid's box are looked up: outside it a grid term is the
 distance to the object's bounding box (read off the grid's faces: the least value on each face
 is how far that face lies from the object). That is a lower bound of the true distance, exact
 for a box-shaped object, keeps growing away from the object and never hides a penetration
