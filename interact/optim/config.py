@@ -80,6 +80,10 @@ class OptimConfig:
                 bad = [s.name for s in value if s.hands not in (True, False, "fingertips")]
                 if bad:
                     raise InteractError(f"{source}: stage {bad[0]!r}: hands must be true, false or fingertips")
+                bad = [s for s in value if not isinstance(s.iters, int) or s.iters < 1]
+                if bad:
+                    raise InteractError(f"{source}: stage {bad[0].name!r}: iters must be a whole number of at "
+                                        f"least 1 (got {bad[0].iters!r})")
             elif key == "weights":
                 bad = sorted(set(value) - {f.name for f in fields(Weights)})
                 if bad:

@@ -100,11 +100,13 @@ def _stages(problem, config, params, seeds, relaxed, joint, progress, timings):
         params = {k: v.detach() for k, v in opt.leaves().items()}
         if not all(torch.isfinite(v).all() for v in params.values()):
             raise InteractError("the optimisation diverged (NaN parameters); try a lower learning rate preset")
-        joint.ask(opt.x, grad=False)
-        with torch.no_grad():
-            terms = _evaluate(shaped, objective, params, seeds, relaxed, with_joint_terms=False)
-        terms.update(joint.answer()[0])
+        # the stage's log reads the terms of its last iteration; pruning ranks the final parameters
+        terms = {**{k: v.detach() for k, v in terms.items()}, **joint_values}
         if stage.keep and stage.keep < len(params["transl"]):  # coarse to fine: prune candidates
+            joint.ask(opt.x, grad=False)
+            with torch.no_grad():
+                terms = _evaluate(shaped, objective, params, seeds, relaxed, with_joint_terms=False)
+            terms.update(joint.answer()[0])
             best = torch.argsort(objective.total(terms))[: stage.keep]
             params = {k: v[best] for k, v in params.items()}
             seeds = seeds[best]

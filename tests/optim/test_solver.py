@@ -1,7 +1,10 @@
-"""The solver's packed Adam steps every group as torch.optim.Adam does."""
+"""The solver's packed Adam steps every group as torch.optim.Adam does; a bad stage is one clear error."""
 
+import pytest
 import torch
 
+from interact.errors import InteractError
+from interact.optim.config import OptimConfig
 from interact.optim.solver import Adam
 
 
@@ -51,3 +54,9 @@ def test_still_joints_converted_once_pose_the_same_bodies():
         v = pose_bodies(body.shaped(), R, pose, hands, transl, s).vertices
         out.append((v, torch.autograd.grad(v.square().sum(), pose)[0]))
     assert torch.equal(out[0][0], out[1][0]) and torch.equal(out[0][1], out[1][1])
+
+
+def test_a_stage_without_iterations_is_a_clear_error():
+    stages = [{"name": "place", "iters": 0, "lr": 0.04}]
+    with pytest.raises(InteractError, match="stage 'place': iters must be a whole number of at least 1"):
+        OptimConfig.from_dict({"stages": stages})
