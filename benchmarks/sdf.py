@@ -109,44 +109,45 @@ def main(argv=None) -> int:
     print(f"  speed-up torch fwd+bwd / Open3D {(n / t_fb) / (ref_n / t_ref):10.1f} x")
     print(f"  grid vs exact within 3 cm of surfaces: max {err.max() * 1e3:.2f} mm, "
           f"mean {err.mean() * 1e3:.3f} mm over {near.sum()} points")
-    lookups(grid, args.repeat)
+    lookups(max((st["shape"] for st in scene.sdf_stats), key=np.prod), device, args.repeat)
     if tmp is not None:
         tmp.cleanup()
     return 0
 
 
-def lookups(grid, repeat: int) -> None:
+def lookups(shape, device, repeat: int) -> None:
     """The trilinear lookup inside a grid's box as the sampler does it (two bilinear lookups of the
-    slice atlas) against one 3-D grid_sample of the volume, at the optimiser's point counts."""
+    slice atlas) against one 3-D grid_sample of the volume, at the optimiser's point counts, for a
+    grid of `shape` (nx, ny, nz) holding a sphere's signed distances."""
     import numpy as np
     import torch
     import torch.nn.functional as F
 
-    from interact.scene.grid import _trilinear
+    from interact.scene.grid import _atlas, _trilinear
 
-    e = max(grid._grids, key=lambda g: g["atlas"].numel())
-    D = int(e["tri"][0]) + 2
-    H1, W = e["atlas"].shape[2] // D, e["atlas"].shape[3]
-    vol = e["atlas"].view(D, H1, W)[:, :-1].contiguous()[None, None]    # the volume again, [z, y, x]
-    print(f"\ntrilinear lookup inside a grid's box ({W} x {H1 - 1} x {D} samples), slice atlas vs 3-D grid_sample:")
+    axes = np.meshgrid(*[np.linspace(-1, 1, n) for n in shape], indexing="ij")
+    values = (np.sqrt(sum(a ** 2 for a in axes)) - 0.6).astype(np.float32)
+    e = _atlas(values, torch.float32, device)
+    vol = torch.as_tensor(np.ascontiguousarray(np.transpose(values, (2, 1, 0))), device=device)[None, None]
+    print(f"\ntrilinear lookup inside a grid's box ({' x '.join(map(str, shape))} samples, a sphere's distances), "
+          f"slice atlas vs 3-D grid_sample:")
     rng = np.random.default_rng(1)
     for n in (1_000, 5_000, 20_000):
-        u = torch.as_tensor(rng.uniform(-1, 1, (3, n)), dtype=torch.float32, device=vol.device)
+        u = torch.as_tensor(rng.uniform(-1, 1, (3, n)), dtype=torch.float32, device=device)
         q = u.T.contiguous().view(1, -1, 1, 1, 3)
-        ones = torch.ones(1, 1, n, 1, 1, device=vol.device)
+        ones = torch.ones(1, 1, n, 1, 1, device=device)
 
         def volume(grad):
-            F.grid_sample(vol, q, mode="bilinear", padding_mode="border", align_corners=True)
+            out = F.grid_sample(vol, q, mode="bilinear", padding_mode="border", align_corners=True)
             if grad:
                 torch.ops.aten.grid_sampler_3d_backward(ones, vol, q, 0, 1, True, [False, True])
+            return out.view(-1)
 
         t3, t2 = _timeit(lambda: volume(False), repeat * 4), _timeit(lambda: _trilinear(u, e, False), repeat * 4)
         g3, g2 = _timeit(lambda: volume(True), repeat * 4), _timeit(lambda: _trilinear(u, e, True), repeat * 4)
-        diff = (_trilinear(u, e, False)[0] - F.grid_sample(vol, q, mode="bilinear", padding_mode="border",
-                                                          align_corners=True).view(-1)).abs().max()
+        diff = (_trilinear(u, e, False)[0] - volume(False)).abs().max()
         print(f"  {n:>6,} points: values {t3 * 1e6:7.0f} -> {t2 * 1e6:6.0f} us ({t3 / t2:.2f}x), with the gradient "
-              f"{g3 * 1e6:7.0f} -> {g2 * 1e6:6.0f} us ({g3 / g2:.2f}x); largest difference {float(diff) * 1e6:.1f} um")
-
+              f"{g3 * 1e6:7.0f} -> {g2 * 1e6:6.0f} us ({g3 / g2:.2f}x); largest difference {float(diff):.1e} of the box's half-width")
 
 if __name__ == "__main__":
     raise SystemExit(main())
