@@ -72,7 +72,11 @@ class SDFGrid:
         for the rest."""
         u = torch.addmm(e["b"], e["At"], pt)                # normalised grid coordinates, [-1, 1] on the box
         inside = (u.abs().amax(0) <= 1.0).nonzero().squeeze(1)
-        d = (u - u.clamp(e["lo"], e["hi"])).mul_(e["half"])   # metric offset from the object's bounds
+        if len(inside) == u.shape[1]:   # all inside (a contact's points on its part): no bound to work out
+            v, g_in = _trilinear(u, e, grad)
+            return v, (e["A"] @ g_in if grad else None)
+        # metric offset from the object's bounds (`clamp` with tensor bounds is several times slower)
+        d = (u - u.clamp_max(e["hi"]).clamp_min_(e["lo"])).mul_(e["half"])
         out = d.square().sum(0).sqrt_()
         gu = d.mul_(out.clamp_min(1e-12).reciprocal()).mul_(e["half"]) if grad else None   # d|offset|/du
         if len(inside):

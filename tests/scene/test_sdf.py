@@ -107,6 +107,19 @@ def test_torch_gradient_matches_finite_differences(shapes):
     assert torch.allclose(x.grad.norm(dim=-1), torch.ones(3), atol=0.02)
 
 
+def test_points_all_inside_a_grid_read_as_in_a_mixed_batch(shapes):
+    """A batch wholly inside a grid's box skips the bound outside it: the same values and
+    gradients as those points among others outside the box."""
+    g = SDFGrid(grids=[(_object_grid(shapes, "box"), np.eye(3), np.zeros(3))])
+    inner = torch.tensor(BOX_C + RNG.uniform(-0.1, 0.1, (40, 3)), dtype=torch.float32, requires_grad=True)
+    far = torch.tensor(BOX_C + RNG.uniform(2.0, 3.0, (10, 3)), dtype=torch.float32)
+    alone = g(inner)
+    (ga,) = torch.autograd.grad(alone.sum(), inner)
+    mixed = g(torch.cat([inner, far]))[:40]
+    (gm,) = torch.autograd.grad(mixed.sum(), inner)
+    assert torch.equal(alone, mixed) and torch.equal(ga, gm)
+
+
 @pytest.mark.parametrize("shape", [(7, 5, 9), (1, 4, 3), (6, 1, 2), (3, 3, 1)])
 def test_slice_atlas_is_the_trilinear_lookup_of_the_volume(shape):
     """Two bilinear lookups of the stacked slices are grid_sample's trilinear lookup of the volume
