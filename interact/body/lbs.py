@@ -147,15 +147,11 @@ def skin(weights_t: torch.Tensor, A: torch.Tensor, xs: tuple[torch.Tensor, torch
     return torch.stack(out, -1)
 
 
-def skinning_basis(weights: torch.Tensor, v_rest: torch.Tensor) -> "SkinningBasis":
-    """The basis of a rest shape shared by the batch, for `skin_shared`.
-
-    Skinning is then linear in the transforms: posed = A' @ M with M[4j+k, v] = w[v,j] * [x_v, 1][k],
-    one GEMM forward and backward, with no per-vertex transform ever formed. Most vertices carry
-    weight on a few of the joints (a hand's fingers move only the hand), so the vertices are split
-    in two blocks, each with the rows of the joints that move it: of the splits that set apart the
-    vertices moved by the joints that move the fewest, the one with the fewest multiplications.
-    """
+def skinning_blocks(weights: torch.Tensor) -> list[torch.Tensor]:
+    """The vertex blocks of `skinning_basis` for (V, J) skinning weights: ascending vertex ids, one
+    block of every vertex or two. Most vertices carry weight on a few of the joints (a hand's
+    fingers move only the hand); of the splits that set apart the vertices moved by the joints that
+    move the fewest, the one with the fewest multiplications."""
     used = weights != 0                                            # (V, J)
     V, J = used.shape
     rank = torch.empty(J, dtype=torch.long, device=weights.device)
@@ -170,24 +166,35 @@ def skinning_basis(weights: torch.Tensor, v_rest: torch.Tensor) -> "SkinningBasi
     n2 = (r[None] < k).sum(1)                                       # (J-1,) vertices in the second block
     cost = (high[None] >= k).sum(1) * (V - n2) + (low[None] < k).sum(1) * n2
     cost = torch.where((n2 > 0) & (n2 < V), cost, J * V)       # J * V: one block of every vertex
-    second = None
-    if len(cost) and int(cost.min()) < J * V:
-        second = r < int(cost.argmin()) + 1
-    groups = [torch.arange(V, device=weights.device)] if second is None else \
-        [torch.nonzero(~second).squeeze(1), torch.nonzero(second).squeeze(1)]
+    if not len(cost) or int(cost.min()) >= J * V:
+        return [torch.arange(V, device=weights.device)]
+    second = r < int(cost.argmin()) + 1
+    return [torch.nonzero(~second).squeeze(1), torch.nonzero(second).squeeze(1)]
+
+
+def skinning_basis(weights: torch.Tensor, v_rest: torch.Tensor) -> "SkinningBasis":
+    """The basis of a rest shape shared by the batch, for `skin_shared`.
+
+    Skinning is then linear in the transforms: posed = A' @ M with M[4j+k, v] = w[v,j] * [x_v, 1][k],
+    one GEMM forward and backward, with no per-vertex transform ever formed; a GEMM a block of
+    `skinning_blocks`, each with the rows of the joints that move its vertices. Vertices listed
+    block by block (`skinning_blocks` order) come out with no permutation.
+    """
+    groups = skinning_blocks(weights)
     blocks = []
     for g in groups:
-        joints = torch.nonzero(used[g].any(0)).squeeze(1)
+        joints = torch.nonzero((weights[g] != 0).any(0)).squeeze(1)
         xh = torch.cat([v_rest[g], torch.ones_like(v_rest[g, :1])], -1)  # (V_g, 4)
         blocks.append((joints, (weights[g][:, joints, None] * xh[:, None, :]).reshape(len(g), -1).T.contiguous()))
     order = torch.cat(groups)
-    inverse = None if second is None else torch.empty_like(order).index_copy_(0, order, torch.arange(V, device=order.device))
+    in_order = torch.equal(order, torch.arange(len(order), device=order.device))
+    inverse = None if in_order else torch.empty_like(order).index_copy_(0, order, torch.arange(len(order), device=order.device))
     return SkinningBasis(blocks, inverse)
 
 
 class SkinningBasis:
     """Blocks of (joint ids, (4 J_b, V_b) basis), and the permutation that puts their vertices back
-    in order (None: one block of every vertex, in order)."""
+    in order (None: they are in order)."""
 
     def __init__(self, blocks: list, inverse: torch.Tensor | None):
         self.blocks, self.inverse = blocks, inverse
@@ -200,5 +207,7 @@ def skin_shared(basis: SkinningBasis, A: torch.Tensor) -> torch.Tensor:
     for joints, M in basis.blocks:
         Ab = A if len(joints) == A.shape[1] else A.index_select(1, joints)
         out.append(Ab.permute(0, 2, 1, 3).reshape(B * 3, -1) @ M)   # row 3b+i, column 4j+k = A[b, j, i, k]
-    posed = out[0] if basis.inverse is None else torch.cat(out, 1).index_select(1, basis.inverse)
+    posed = out[0] if len(out) == 1 else torch.cat(out, 1)
+    if basis.inverse is not None:
+        posed = posed.index_select(1, basis.inverse)
     return posed.reshape(B, 3, -1).transpose(1, 2)

@@ -19,7 +19,7 @@ import numpy as np
 import torch
 
 from interact.body.lbs import (KinematicChain, SkinningBasis, blend_shapes, pose_features, skin, skin_shared,
-                               skinning_basis, vertices_to_joints)
+                               skinning_basis, skinning_blocks, vertices_to_joints)
 from interact.body.model_file import ModelData, load_model_file
 from interact.body.rotations import axis_angle_to_matrix
 from interact.body.skeleton import JOINT_NAMES, POSE_LAYOUT
@@ -190,6 +190,13 @@ class BodyModel:
         from interact.body.parts import body_parts
 
         return body_parts(self)
+
+    def skinning_order(self, vertex_ids: np.ndarray) -> np.ndarray:
+        """`vertex_ids` listed block by block of their skinning basis (`lbs.skinning_blocks`): a
+        subset in this order is skinned with no permutation of its vertices."""
+        ids = np.asarray(vertex_ids)
+        blocks = skinning_blocks(self.weights[torch.as_tensor(ids, device=self.device)])
+        return ids[torch.cat(blocks).cpu().numpy()]
 
     def even_subset(self, n: int, part: str | None = None) -> np.ndarray:
         """About `n` vertex ids spread evenly over the rest surface (or over one body part);

@@ -185,11 +185,11 @@ def annealed(share: float, it: int, iters: int) -> float:
 
 def stage_subset(problem, n: int, per_part: int = 48) -> np.ndarray:
     """Vertex ids for a coarse stage: `n` spread over the surface, plus up to `per_part` spread
-    over each contact part (so every target and the soles stay represented)."""
+    over each contact part (so every target and the soles stay represented); in skinning order."""
     body = problem.body
     parts = {t.body_part for t in problem.targets} | {"left_sole", "right_sole"}
-    return np.unique(np.concatenate([body.even_subset(n), problem.palm_ids, problem.touch_ids] +
-                                    [body.even_subset(per_part, p) for p in sorted(parts)]))
+    return body.skinning_order(np.unique(np.concatenate([body.even_subset(n), problem.palm_ids, problem.touch_ids] +
+                                                        [body.even_subset(per_part, p) for p in sorted(parts)])))
 
 
 def _pose(shaped, params, still=None):

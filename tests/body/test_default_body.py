@@ -167,6 +167,24 @@ def test_fingers_bend_naturally(model, rest):
     assert (l1 / np.maximum(l0, 1e-6)).max() < 2.0
 
 
+def test_subset_in_skinning_order_needs_no_permutation(model):
+    """The optimiser's vertex subsets are listed block by block of their skinning basis (the hands'
+    and forearms' vertices apart): they are then skinned with no permutation, to the same vertices."""
+    ids = np.unique(np.concatenate([model.even_subset(1500), model.parts["left_hand"]]))
+    ordered = model.skinning_order(ids)
+    assert sorted(ordered) == list(ids) and not np.array_equal(ordered, ids)
+    assert model.shaped(vertex_ids=ids).basis.inverse is not None
+    assert model.shaped(vertex_ids=ordered).basis.inverse is None
+    g = torch.Generator().manual_seed(4)
+    pose = 0.3 * torch.randn(3, 63, generator=g)
+    hands = 0.3 * torch.randn(3, 90, generator=g)
+    with torch.no_grad():
+        full = model(body_pose=pose, left_hand_pose=hands[:, :45], right_hand_pose=hands[:, 45:]).vertices
+        sub = model.shaped(vertex_ids=ordered)(body_pose=pose, left_hand_pose=hands[:, :45],
+                                                right_hand_pose=hands[:, 45:]).vertices
+    torch.testing.assert_close(sub, full[:, ordered], atol=1e-6, rtol=0)
+
+
 def test_betas_move_height_and_weight(model, rest):
     v0, _ = rest
     h0, vol0 = np.ptp(v0[:, 1]), volume(v0, model.faces)
