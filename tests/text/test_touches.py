@@ -43,6 +43,20 @@ def test_gaps_are_the_surfaces_closest_distance(body, rest):
         assert exact - 1e-6 <= float(g[k]) <= exact + slack, (p, s, exact, float(g[k]))
 
 
+def test_a_surface_the_model_lacks_never_touches(body, rest, monkeypatch):
+    """A body whose segmentation has no vertices for a surface (a model with an unusual mesh):
+    that pair's gap is infinite, the others are read as before."""
+    real = touches.surface
+    monkeypatch.setattr(touches, "surface", lambda model, name: real(model, name)[:0] if name == "chin" else
+                        real(model, name))
+    pairs = (("right_hand", "chin"), ("left_hand", "chest"), ("chin", "right_knee"))
+    on_chin = _moved_onto(body, rest, "right_hand", "chin")
+    g = touches.gaps(body, on_chin, pairs)[0]
+    assert torch.isinf(g[0]) and torch.isinf(g[2]) and torch.isfinite(g[1])
+    assert touches.detect(body, on_chin, pairs) == [[]]
+    body.__dict__["_touch_samples"].pop(pairs)
+
+
 def test_detect_finds_a_touch_and_nothing_at_rest(body, rest):
     assert touches.detect(body, rest) == [[]]
     on_chin = _moved_onto(body, rest, "right_hand", "chin")

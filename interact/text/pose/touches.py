@@ -91,14 +91,16 @@ class _Samples:
         self.a = [torch.as_tensor(sample(p, PART_SAMPLE)) for p, _ in self.pairs]
         self.b = [torch.as_tensor(sample(s, SURFACE_SAMPLE)) for _, s in self.pairs]
         # the same as (pairs, n) rows, a short sample repeating its last vertex (the closest distance
-        # is the same), so that one `surface_gap` serves every pair
+        # is the same), so that one `surface_gap` serves every pair; a pair with a surface this
+        # model does not have (an unusual segmentation) never touches
         self.rows_a, self.rows_b = _rows(self.a), _rows(self.b)
+        self.missing = torch.tensor([not (len(a) and len(b)) for a, b in zip(self.a, self.b)], dtype=torch.bool)
 
 
 def _rows(samples: list) -> torch.Tensor:
     n = max((len(ids) for ids in samples), default=0)
-    return torch.stack([torch.cat([ids, ids[-1:].expand(n - len(ids))]) for ids in samples]) if samples else \
-        torch.zeros(0, 0, dtype=torch.long)
+    return torch.stack([torch.cat([ids, ids[-1:].expand(n - len(ids))]) if len(ids) else torch.zeros(n, dtype=torch.long)
+                        for ids in samples]) if samples else torch.zeros(0, 0, dtype=torch.long)
 
 
 def gaps(model, vertices: torch.Tensor, pairs=CANDIDATES) -> torch.Tensor:
@@ -110,7 +112,8 @@ def gaps(model, vertices: torch.Tensor, pairs=CANDIDATES) -> torch.Tensor:
     smp = cache[key]
     V = torch.as_tensor(vertices).float()
     with torch.no_grad():
-        return surface_gap(V[None] if V.dim() == 2 else V, smp.rows_a, smp.rows_b)
+        g = surface_gap(V[None] if V.dim() == 2 else V, smp.rows_a, smp.rows_b)
+    return g.masked_fill(smp.missing.to(g.device), float("inf"))
 
 
 def detect(model, vertices: torch.Tensor, pairs=CANDIDATES, within: float = tol.TOUCH_SAMPLES) -> list[list[tuple[str, str]]]:
