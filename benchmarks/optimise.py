@@ -35,7 +35,7 @@ PROMPT = "sitting and playing piano, hands on piano keys, feet flat on the groun
 
 def _sync(device):
     if torch.device(device).type == "cuda":
-        torch.cuda.synchronize()
+        torch.cuda.synchronize(device)
 
 
 def reference_seconds(device="cpu", iters: int = 200, batch: int = 32) -> tuple[float, float]:
@@ -118,7 +118,8 @@ def main(argv=None):
         torch.set_num_threads(threads)
         *times, result = core_seconds(args.config, args.device, body)
         cores.append(times)
-        ones.append(core_seconds(one, args.device, body)[0])
+        if cpu:   # off the CPU the core runs in one process anyway
+            ones.append(core_seconds(one, args.device, body)[0])
         if not args.no_cli:
             clis.append(cli_seconds(args.config, args.device))
     ref, core = min(w for w, _ in refs), min(w for w, _ in cores)
@@ -134,8 +135,9 @@ def main(argv=None):
           + ", ".join(f"{s['stage']} {s['seconds']:.2f}s" for s in result.stages))
     print(f"ratio core/reference: {core / ref:.2f} best against best; per round {per_round[0]:.2f}-{per_round[-1]:.2f}"
           f"  (goal <= 0.25)")
-    print(f"the same core in one process (processes: 1): " + ", ".join(f"{w:.2f}" for w in ones)
-          + f" s; best {min(ones):.2f} s, ratio {min(ones) / ref:.2f}")
+    if ones:
+        print("the same core in one process (processes: 1): " + ", ".join(f"{w:.2f}" for w in ones)
+              + f" s; best {min(ones):.2f} s, ratio {min(ones) / ref:.2f}")
     if cpu and n_best == 1:
         cref, ccore = min(c for _, c in refs), min(c for _, c in cores)
         print(f"processor time: reference {cref:.2f} s, the whole optimise call (both processes) {ccore:.2f} s, "

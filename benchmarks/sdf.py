@@ -19,6 +19,13 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 
+def _sync(device):
+    """A call that waits for the device's queued work (a no-op on the CPU), for timing."""
+    import torch
+
+    return (lambda: torch.cuda.synchronize(device)) if torch.device(device).type == "cuda" else (lambda: None)
+
+
 def _timeit(fn, repeat: int) -> float:
     fn()  # warm-up
     best = float("inf")
@@ -33,7 +40,7 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--scenes", default="", help="comma-separated scene names (default: all built-ins)")
     ap.add_argument("--points", type=int, default=64 * 7000)
-    ap.add_argument("--device", default=None, help="torch device (default: cuda when available, else cpu)")
+    ap.add_argument("--device", default="cpu", help="torch device: cpu or cuda")
     ap.add_argument("--query-scene", default="piano_room")
     ap.add_argument("--cache-dir", default=None, help="use this cache (default: a fresh temporary one)")
     ap.add_argument("--repeat", type=int, default=5)
@@ -51,7 +58,7 @@ def main(argv=None) -> int:
 
     from interact.scene import Scene, builtin_names
 
-    device = args.device or ("cuda" if torch.cuda.is_available() else "cpu")
+    device = args.device
     names = [n for n in args.scenes.split(",") if n] or builtin_names()
     print(f"torch {torch.__version__}, device {device}, threads {torch.get_num_threads()}, "
           f"cache {os.environ['INTERACT_CACHE_DIR']}")
@@ -78,7 +85,7 @@ def main(argv=None) -> int:
     rng = np.random.default_rng(0)
     pts = rng.uniform(lo - 0.2, hi + 0.2, (args.points, 3)).astype(np.float32)
     p = torch.from_numpy(pts).to(device)
-    sync = (lambda: torch.cuda.synchronize()) if device.startswith("cuda") else (lambda: None)
+    sync = _sync(device)
 
     def fwd():
         with torch.no_grad():
@@ -128,6 +135,7 @@ def lookups(shape, device, repeat: int) -> None:
     axes = np.meshgrid(*[np.linspace(-1, 1, n) for n in shape], indexing="ij")
     values = (np.sqrt(sum(a ** 2 for a in axes)) - 0.6).astype(np.float32)
     e = _atlas(values, torch.float32, device)
+    sync = _sync(device)
     vol = torch.as_tensor(np.ascontiguousarray(np.transpose(values, (2, 1, 0))), device=device)[None, None]
     print(f"\ntrilinear lookup inside a grid's box ({' x '.join(map(str, shape))} samples, a sphere's distances), "
           f"slice atlas vs 3-D grid_sample:")
@@ -141,10 +149,16 @@ def lookups(shape, device, repeat: int) -> None:
             out = F.grid_sample(vol, q, mode="bilinear", padding_mode="border", align_corners=True)
             if grad:
                 torch.ops.aten.grid_sampler_3d_backward(ones, vol, q, 0, 1, True, [False, True])
+            sync()
             return out.view(-1)
 
-        t3, t2 = _timeit(lambda: volume(False), repeat * 4), _timeit(lambda: _trilinear(u, e, False), repeat * 4)
-        g3, g2 = _timeit(lambda: volume(True), repeat * 4), _timeit(lambda: _trilinear(u, e, True), repeat * 4)
+        def atlas(grad):
+            out = _trilinear(u, e, grad)
+            sync()
+            return out
+
+        t3, t2 = _timeit(lambda: volume(False), repeat * 4), _timeit(lambda: atlas(False), repeat * 4)
+        g3, g2 = _timeit(lambda: volume(True), repeat * 4), _timeit(lambda: atlas(True), repeat * 4)
         diff = (_trilinear(u, e, False)[0] - volume(False)).abs().max()
         print(f"  {n:>6,} points: values {t3 * 1e6:7.0f} -> {t2 * 1e6:6.0f} us ({t3 / t2:.2f}x), with the gradient "
               f"{g3 * 1e6:7.0f} -> {g2 * 1e6:6.0f} us ({g3 / g2:.2f}x); largest difference {float(diff):.1e} of the box's half-width")

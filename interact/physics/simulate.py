@@ -79,6 +79,7 @@ def simulate(model, params: dict, scene, relations=(), settings: Settings | None
     import torch
 
     s = settings or Settings()
+    model = model.to("cpu")   # MuJoCo simulates on the CPU, whichever device the body was optimised on
     timings = {}
     t0 = time.perf_counter()
     params = {k: np.asarray(v, np.float32).reshape(1, -1) for k, v in params.items()}

@@ -85,15 +85,16 @@ def rerank(result, settings: Settings | None = None, progress=None) -> dict:
         result.rows.sort(key=lambda r: r["candidate"] != best)   # stable sort: the rest keep their order
         c = result.candidates
         result.params = {k: v[best:best + 1] for k, v in c.items()}
+        body = result.body.to("cpu")
         with torch.no_grad():
-            out = result.body(**{k: torch.as_tensor(v) for k, v in result.params.items()})
+            out = body(**{k: torch.as_tensor(v) for k, v in result.params.items()})
         result.vertices, result.joints = out.vertices[0].numpy(), out.joints[0].numpy()
         order = [r["candidate"] for r in result.rows]
         result.top_k = diverse_top_k(order, {k: torch.as_tensor(c[k]) for k in ("transl", "body_pose")},
                                      len(result.top_k))
         from interact.text.pose.captioner import caption_body
 
-        result.caption = caption_body(result.body, out.joints[0], out.vertices[0])
+        result.caption = caption_body(body, out.joints[0], out.vertices[0])
     return {"before": before, "after": best, "changed": best != before, "stable": chosen["stable"],
             "simulation": chosen["simulation"],
             "tried": [{k: v for k, v in t.items() if k != "simulation"} for t in tried]}
