@@ -21,7 +21,7 @@ def register(sub) -> None:
     p.add_argument("--gender", default="neutral", choices=["neutral", "male", "female"])
     p.add_argument("--candidates", type=int, help="number of candidates optimised in one batch")
     p.add_argument("--iters", type=int, help="total iterations over all stages (scales the preset's stages)")
-    p.add_argument("--seed", type=int, help="random seed (results are deterministic for a seed)")
+    p.add_argument("--seed", type=int, help="random seed (results are deterministic for a seed on one device)")
     p.add_argument("--device", default="cpu", help="cpu or cuda")
     p.add_argument("--config", help="preset name in configs/ (default, fast, quality) or a YAML file")
     p.add_argument("--top-k", type=int, help="how many diverse candidates to list in the report")
