@@ -19,13 +19,6 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 
-def _sync(device):
-    """A call that waits for the device's queued work (a no-op on the CPU), for timing."""
-    import torch
-
-    return (lambda: torch.cuda.synchronize(device)) if torch.device(device).type == "cuda" else (lambda: None)
-
-
 def _timeit(fn, repeat: int) -> float:
     fn()  # warm-up
     best = float("inf")
@@ -85,17 +78,17 @@ def main(argv=None) -> int:
     rng = np.random.default_rng(0)
     pts = rng.uniform(lo - 0.2, hi + 0.2, (args.points, 3)).astype(np.float32)
     p = torch.from_numpy(pts).to(device)
-    sync = _sync(device)
+    from benchmarks.optimise import _sync
 
     def fwd():
         with torch.no_grad():
             grid(p)
-        sync()
+        _sync(device)
 
     def fwd_bwd():
         q = p.detach().requires_grad_(True)
         torch.relu(-grid(q)).sum().backward()
-        sync()
+        _sync(device)
 
     n = args.points
     t_f, t_fb = _timeit(fwd, args.repeat), _timeit(fwd_bwd, args.repeat)
@@ -134,8 +127,9 @@ def lookups(shape, device, repeat: int) -> None:
 
     axes = np.meshgrid(*[np.linspace(-1, 1, n) for n in shape], indexing="ij")
     values = (np.sqrt(sum(a ** 2 for a in axes)) - 0.6).astype(np.float32)
+    from benchmarks.optimise import _sync
+
     e = _atlas(values, torch.float32, device)
-    sync = _sync(device)
     vol = torch.as_tensor(np.ascontiguousarray(np.transpose(values, (2, 1, 0))), device=device)[None, None]
     print(f"\ntrilinear lookup inside a grid's box ({' x '.join(map(str, shape))} samples, a sphere's distances), "
           f"slice atlas vs 3-D grid_sample:")
@@ -149,12 +143,12 @@ def lookups(shape, device, repeat: int) -> None:
             out = F.grid_sample(vol, q, mode="bilinear", padding_mode="border", align_corners=True)
             if grad:
                 torch.ops.aten.grid_sampler_3d_backward(ones, vol, q, 0, 1, True, [False, True])
-            sync()
+            _sync(device)
             return out.view(-1)
 
         def atlas(grad):
             out = _trilinear(u, e, grad)
-            sync()
+            _sync(device)
             return out
 
         t3, t2 = _timeit(lambda: volume(False), repeat * 4), _timeit(lambda: atlas(False), repeat * 4)
